@@ -93,6 +93,13 @@ bool mitsuba_has_plugin(Dialect version, PluginCategory c, std::string_view type
 }
 
 void check_mitsuba_plugins(Scene& scene, Dialect version, DiagnosticEngine& diags) {
+  if (version == Dialect::Mitsuba3)
+    for_each_transform(scene, [&](const Plugin& holder, AnimatedTransform& t) {
+      if (t.animated())
+        diags.warning(Group::Unsupported, holder.loc, "animation",
+                      "Mitsuba 3 has no animated transforms (<animation>): the transform at the shutter's opening "
+                      "(the first keyframe) is written, without motion blur");
+    });
   for_each_plugin(scene, [&](PluginCategory c, Plugin& p, const Material*) {
     if (c == PluginCategory::Accelerator || p.type.empty() || mitsuba_has_plugin(version, c, p.type)) return;
     diags.warning(Group::Unsupported, p.loc, p.type,

@@ -1,5 +1,7 @@
 #include "passes/mitsuba_to_pbrt.hpp"
 
+#include "passes/plugin_walk.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -99,6 +101,7 @@ class Converter {
 
  private:
   void camera();
+  void shutter(Camera& c, In& in, ParamList& out);
   void film();
   void filter();
   void sampler();
@@ -147,6 +150,7 @@ void Converter::camera() {
   Camera& c = *s_.render.camera;
   In in{c.params};
   ParamList out;
+  shutter(c, in, out);
   const double a = double(width_) / height_;
   if (c.type == "perspective" || c.type == "thinlens") {
     double fov = 0;
@@ -198,6 +202,36 @@ void Converter::camera() {
   in.consume({"nearClip", "near_clip", "farClip", "far_clip"});  // pbrt has no clipping planes: harmless when default
   report_unused(c, d_, "sensor");
   c.params = std::move(out);
+}
+
+// Mitsuba samples time in [shutterOpen, shutterClose] (Mitsuba 3: shutter_open,
+// shutter_close), by default a zero-length interval at 0: no motion blur.
+// pbrt's default is [0, 1], so animated transforms would blur there: without a Mitsuba
+// shutter interval they are fixed at the shutter time instead.
+void Converter::shutter(Camera& c, In& in, ParamList& out) {
+  const double open = in.num({"shutterOpen", "shutter_open"}).value_or(0);
+  const double length = in.num({"shutterClose", "shutter_close"}).value_or(open) - open;
+  if (length > 0) {
+    out.add(ParamList::make_float("shutteropen", {float(open)}, c.loc));
+    out.add(ParamList::make_float("shutterclose", {float(open + length)}, c.loc));
+    // pbrt-v4 scales the image by the exposure time (photometry.hpp), Mitsuba does not.
+    if (length != 1 && s_.render.film)
+      s_.render.film->params.set(ParamList::make_float("iso", {float(100 / length)}, c.loc));
+    return;
+  }
+  const RenderOptions& r = s_.render;
+  for_each_transform(s_, [&](const Plugin& holder, AnimatedTransform& t) {
+    if (!t.animated()) return;
+    const double u = (open - r.shutter_open) / (r.shutter_close - r.shutter_open);
+    if (u <= 0) t.set_static(t.start);
+    else if (u >= 1) t.set_static(t.end());
+    else {
+      t.set_static((1 - u) * t.start + u * t.end());
+      d_.warning(Group::Approximated, holder.loc, "animation",
+                 fmt::format("the shutter opens at time {}, between two keyframes: the transform there is "
+                             "interpolated per matrix entry, not as Mitsuba's rotation and scale", open));
+    }
+  });
 }
 
 void Converter::film() {
@@ -627,7 +661,13 @@ void Converter::shape(Shape& sh) {
   In in{sh.params};
   ParamList out;
   const bool flip = sh.params.get_bool("flipNormals").value_or(sh.params.get_bool("flip_normals").value_or(false));
-  const Mat4 m = sh.object_to_world.start;
+  // An animated shape keeps its transform; a static one is baked into world space.
+  const bool animated = sh.object_to_world.animated();
+  const Mat4 m = animated ? Mat4::Identity() : sh.object_to_world.start;
+  // The shape's own frame, under its (possibly animated) transform.
+  auto frame = [&](const Mat4& local) {
+    sh.object_to_world = AnimatedTransform(sh.object_to_world.start * local, sh.object_to_world.end() * local);
+  };
   auto mesh = [&](std::vector<Vec3> pts, std::vector<int32_t> idx, std::vector<Vec3> n, std::vector<float> uv) {
     // Vertices in world space, as Bitterli's converter writes them; unit normals from
     // M^-T (DESIGN.md §3). A flipped Mitsuba shape reverses winding and normals.
@@ -647,7 +687,7 @@ void Converter::shape(Shape& sh) {
     out.add(ParamList::make_typed(ParamType::Point3, "P", std::move(P), sh.loc));
     out.add(ParamList::make_typed(ParamType::Normal3, "N", std::move(N), sh.loc));
     out.add(ParamList::make_typed(ParamType::Point2, "uv", std::move(uv), sh.loc));
-    sh.object_to_world = AnimatedTransform{};
+    if (!animated) sh.object_to_world = AnimatedTransform{};
     sh.type = "trianglemesh";
   };
   in.consume({"flipNormals", "flip_normals"});
@@ -679,8 +719,7 @@ void Converter::shape(Shape& sh) {
     const Param* c = in.get({"center"});
     Vec3 center = c ? Vec3(c->floats[0], c->floats[1], c->floats[2]) : Vec3::Zero();
     out.add(ParamList::make_float("radius", {float(in.num({"radius"}).value_or(1))}, sh.loc));
-    Mat4 w = m * translate(center);
-    sh.object_to_world = AnimatedTransform(w, w);
+    frame(translate(center));
     sh.reverse_orientation = flip;
   } else if (sh.type == "disk") {
     out.add(ParamList::make_float("radius", {1}, sh.loc));
@@ -694,8 +733,7 @@ void Converter::shape(Shape& sh) {
     // A frame with z along p1 - p0; pbrt's cylinder spans z in [0, len].
     Vec3 z = (p1 - p0) / len, x = std::abs(z.x()) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
     x = (x - z * z.dot(x)).normalized();
-    Mat4 w = m * frame_matrix(x, z.cross(x), z, p0);
-    sh.object_to_world = AnimatedTransform(w, w);
+    frame(frame_matrix(x, z.cross(x), z, p0));
     out.add(ParamList::make_float("radius", {float(in.num({"radius"}).value_or(1))}, sh.loc));
     out.add(ParamList::make_float("zmin", {0}, sh.loc));
     out.add(ParamList::make_float("zmax", {float(len)}, sh.loc));

@@ -150,7 +150,6 @@ class Upgrade {
       c.type = "perspective";
       e.drop("kc", std::nullopt, "the distortion is not modelled");
     }
-    e.drop("shutter_open_time", std::nullopt, "Mitsuba 3 calls the shutter interval shutter_open/shutter_close");
   }
 
   // 0.6's Texture2D: uv' = (u * uscale + uoffset, v * vscale + voffset). Mitsuba 3's

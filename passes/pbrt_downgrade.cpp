@@ -143,9 +143,13 @@ void downgrade_options(Scene& s, DiagnosticEngine& d) {
     if (!e.get("xresolution")) e.params().add(ParamList::make_int("xresolution", {1280}));
     if (!e.get("yresolution")) e.params().add(ParamList::make_int("yresolution", {720}));
     e.rename("maxcomponentvalue", "maxsampleluminance");
-    if (auto iso = e.constant("iso")) {
+    // pbrt-v4's image is scaled by iso / 100 and by the exposure time (shutterclose -
+    // shutteropen); pbrt-v3's by the film's scale only.
+    const double t = camera_exposure_time(r);
+    const std::optional<float> iso = e.constant("iso");
+    if (iso || (t > 0 && t != 1)) {
       e.params().erase("iso");
-      e.params().add(ParamList::make_float("scale", {*iso / 100}));
+      e.params().add(ParamList::make_float("scale", {float(iso.value_or(100) / 100 * (t > 0 ? t : 1))}));
     }
     for (auto n : {"sensor", "whitebalance", "savefp16", "exposuretime"})
       if (Param* p = e.get(n)) e.unsupported(p->loc, n, fmt::format("pbrt-v3 film has no \"{}\": dropped", n)), e.params().erase(n);

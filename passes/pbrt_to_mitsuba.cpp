@@ -1,5 +1,9 @@
 #include "passes/pbrt_to_mitsuba.hpp"
 
+#include "passes/photometry.hpp"
+
+#include "passes/plugin_walk.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -141,6 +145,14 @@ void Converter::film() {
   }
   // The file name is the renderer's command line's business in Mitsuba.
   in.consume({"filename"});
+  // pbrt-v4 scales the image by iso / 100 and the exposure time (photometry.hpp); Mitsuba's
+  // films have no such factor.
+  const double exposure = in.num("iso").value_or(100) / 100 * camera_exposure_time(s_.render);
+  in.consume({"iso"});
+  if (std::abs(exposure - 1) > 1e-6)
+    d_.warning(Group::Unsupported, f.loc, "iso",
+               fmt::format("pbrt-v4 scales this image by {:g} (iso / 100 x exposure time); Mitsuba's film has no such "
+                           "factor: the Mitsuba image is {:g} times as bright", exposure, 1 / exposure));
   if (f.type != "rgb" && f.type != "gbuffer")
     d_.warning(Group::Approximated, f.loc, f.type, fmt::format("film \"{}\" -> hdrfilm (RGB)", f.type));
   report_unused(f, d_, "film");
@@ -154,6 +166,14 @@ void Converter::camera() {
   forget_lookups(c);
   In in{c.params};
   ParamList out;
+  // Time: only animated transforms see it (Mitsuba 0.6's <animation>).
+  bool animated = false;
+  for_each_transform(s_, [&](const Plugin&, AnimatedTransform& t) { animated |= t.animated(); });
+  if (animated) {
+    out.add(ParamList::make_float("shutter_open", {float(in.num("shutteropen").value_or(0))}, c.loc));
+    out.add(ParamList::make_float("shutter_close", {float(in.num("shutterclose").value_or(1))}, c.loc));
+  }
+  in.consume({"shutteropen", "shutterclose"});
   if (c.type == "perspective") {
     // pbrt's fov spans the shorter image axis: Mitsuba's fov_axis "smaller" (DESIGN.md §3).
     out.add(ParamList::make_float("fov", {float(in.num("fov").value_or(90))}, c.loc));
@@ -529,9 +549,10 @@ void Converter::shape(Shape& sh) {
   In in{sh.params};
   ParamList out;
   const Mat4 m = sh.object_to_world.start;
-  if (sh.object_to_world.animated())
-    d_.warning(Group::Unsupported, sh.loc, "animated", "animated transforms are not written to Mitsuba yet: the start one is used");
-  auto frame = [&](const Mat4& w) { sh.object_to_world = AnimatedTransform(w, w); };
+  // A shape's own frame, under its (possibly animated) transform.
+  auto frame = [&](const Mat4& local) {
+    sh.object_to_world = AnimatedTransform(sh.object_to_world.start * local, sh.object_to_world.end() * local);
+  };
   if (sh.type == "sphere") {
     out.add(ParamList::make_float("radius", {float(in.num("radius").value_or(1))}, sh.loc));
     if (in.get("zmin") || in.get("zmax") || in.get("phimax"))
@@ -542,7 +563,7 @@ void Converter::shape(Shape& sh) {
     Mat4 w = Mat4::Identity();
     w(0, 0) = w(1, 1) = r;
     w(2, 3) = h;
-    frame(m * w);
+    frame(w);
     if (in.num("innerradius").value_or(0) > 0 || in.get("phimax"))
       d_.warning(Group::Unsupported, sh.loc, "innerradius", "an annulus or partial disk is written whole");
   } else if (sh.type == "cylinder") {

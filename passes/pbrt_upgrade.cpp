@@ -344,6 +344,12 @@ void upgrade_options(Scene& s, DiagnosticEngine& d) {
       e.params().erase("scale");
       e.params().add(ParamList::make_float("iso", {100 * v}, sc ? r.film->loc : SourceLoc{}));
     }
+    // pbrt-v4 multiplies the image by the exposure time, shutterclose - shutteropen; v3
+    // does not: a shutter other than [0, 1] is balanced by the film's iso.
+    if (const double t = camera_exposure_time(r); t > 0 && t != 1) {
+      const float iso = e.params().float_or("iso", 100.f);
+      e.params().set(ParamList::make_float("iso", {float(iso / t)}, r.film->loc));
+    }
   }
   // Pixel filter: v3 defaults to box 0.5, v4 to gaussian.
   if (!r.filter) r.filter = Plugin{"box", {}, {}};

@@ -52,4 +52,9 @@ double sampled_spectrum_luminance(const std::vector<float>& pairs) {
   });
 }
 
+double camera_exposure_time(const RenderOptions& r) {
+  if (!r.camera) return 1;
+  return r.camera->params.float_or("shutterclose", 1.f) - r.camera->params.float_or("shutteropen", 0.f);
+}
+
 }  // namespace scenec

@@ -11,7 +11,14 @@
 #pragma once
 #include <vector>
 
+#include "ir/scene.hpp"
+
 namespace scenec {
+
+// pbrt-v4's other brightness rule: the image is multiplied by the camera's exposure time,
+// shutterclose - shutteropen (film.cpp: imagingRatio = exposureTime * iso / 100); pbrt-v3
+// ignores it. The time from the scene's camera (defaults 0 and 1: exposure 1).
+double camera_exposure_time(const RenderOptions& r);
 
 double cie_y_bar(double nm);
 // Luminance (relative to an RGB (1,1,1) light) of pbrt-v3's BlackbodyNormalized(T).

@@ -25,3 +25,23 @@ void for_each_plugin(Scene& s, const PluginVisitor& visit) {
 }
 
 }  // namespace scenec
+
+namespace scenec {
+
+void for_each_transform(Scene& s, const TransformVisitor& visit) {
+  if (s.render.camera) visit(*s.render.camera, s.render.camera->camera_to_world);
+  for (auto& t : s.textures) visit(t, t.object_to_world);
+  for (auto& m : s.media) visit(m, m.medium_to_world);
+  for (auto& l : s.lights) visit(l, l.light_to_world);
+  for (auto& sh : s.shapes) visit(sh, sh.object_to_world);
+  for (auto& o : s.objects)
+    for (auto& sh : o.shapes) visit(sh, sh.object_to_world);
+  for (auto& in : s.instances) {
+    Plugin p;  // instances are no plugins: a stand-in that carries the location
+    p.type = "instance";
+    p.loc = in.loc;
+    visit(p, in.instance_to_world);
+  }
+}
+
+}  // namespace scenec

@@ -13,4 +13,9 @@ namespace scenec {
 using PluginVisitor = std::function<void(PluginCategory, Plugin&, const Material* shape_material)>;
 void for_each_plugin(Scene& s, const PluginVisitor& visit);
 
+// Every transform of a scene with the entity that holds it (camera, textures, media,
+// lights, shapes, object shapes, instances).
+using TransformVisitor = std::function<void(const Plugin& holder, AnimatedTransform&)>;
+void for_each_transform(Scene& s, const TransformVisitor& visit);
+
 }  // namespace scenec

@@ -119,11 +119,32 @@ class Writer {
     pad();
     b_ += "</transform>\n";
   }
-  void to_world(const AnimatedTransform& t) {
-    if (t.is_identity()) return;
-    // Mitsuba's <animation> is not written yet: the start transform stands for both
-    // (the conversion passes report animated transforms before they get here).
-    transform(to_world_name(), t.start);
+  // Mitsuba 0.6 animates toWorld with keyframes at the scene's transform times; Mitsuba 3
+  // has no <animation>, so the start stands for both there (the version and conversion
+  // passes report that before the scene gets here).
+  void to_world(const AnimatedTransform& t, const Mat4& post = Mat4::Identity()) {
+    if (t.animated() && !v3()) {
+      pad();
+      b_ += fmt::format("<animation name=\"{}\">\n", to_world_name());
+      ++indent_;
+      for (int k = 0; k < 2; ++k) {
+        pad();
+        b_ += "<transform time=\"";
+        append_as_float(b_, float(k ? s_.render.shutter_close : s_.render.shutter_open));
+        b_ += "\">\n";
+        ++indent_;
+        matrix((k ? t.end() : t.start) * post);
+        --indent_;
+        pad();
+        b_ += "</transform>\n";
+      }
+      --indent_;
+      pad();
+      b_ += "</animation>\n";
+      return;
+    }
+    if (t.is_identity() && post == Mat4::Identity()) return;
+    transform(to_world_name(), t.start * post);
   }
   void ref(std::string_view name, std::string_view id) {
     pad();
@@ -262,7 +283,7 @@ class Writer {
     open("sensor", c, {});
     Mat4 flip = Mat4::Identity();
     flip(0, 0) = -1;  // the IR's camera +x is the image right, Mitsuba's the left
-    transform(to_world_name(), c.camera_to_world.start * flip);
+    to_world(c.camera_to_world, flip);
     if (!c.medium.empty()) ref("exterior", c.medium);
     const RenderOptions& r = s_.render;
     if (r.sampler) {

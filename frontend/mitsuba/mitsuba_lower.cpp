@@ -109,7 +109,8 @@ class Lowerer {
       // A named transform other than the plugin's to_world (e.g. a texture's to_uv).
       p = make_matrix_param(p.name, compose_transform(v, d_), p.loc);
     } else if (v.tag == "animation") {
-      d_.warning(Group::Unsupported, v.loc, "animation", "<animation> (animated transforms) is not read yet: dropped");
+      d_.warning(Group::Unsupported, v.loc, "animation",
+                 fmt::format("<animation name=\"{}\">: only an object's toWorld can be animated here: dropped", p.name));
       return true;
     } else {
       return false;
@@ -120,7 +121,55 @@ class Lowerer {
 
   bool is_to_world(const XmlNode& c) const {
     std::string n = attr(c, "name");
-    return c.tag == "transform" && (n == "toWorld" || n == "to_world");
+    return (c.tag == "transform" || c.tag == "animation") && (n == "toWorld" || n == "to_world");
+  }
+
+  // toWorld as a <transform> or, in Mitsuba 0.6, an <animation> of <transform time="t">
+  // keyframes. The IR holds two ends at the scene's transform times (pbrt's TransformTimes),
+  // so the first and last keyframes are kept: Mitsuba 0.6 and pbrt both interpolate
+  // translation, rotation (slerp) and scale between them.
+  AnimatedTransform to_world_of(const XmlNode& c) {
+    if (c.tag == "transform") {
+      Mat4 m = compose_transform(c, d_);
+      return AnimatedTransform(m, m);
+    }
+    std::vector<std::pair<double, Mat4>> keys;
+    for (const XmlNode& k : c.children) {
+      float t = 0;
+      if (k.tag != "transform" || !parse_float(attr(k, "time"), t)) {
+        d_.error(Group::Invalid, k.loc, "animation", "<animation> holds <transform time=\"...\"> keyframes only");
+        continue;
+      }
+      if (!keys.empty() && t <= keys.back().first) {
+        d_.error(Group::Invalid, k.loc, "animation", "<animation> keyframe times must increase (Mitsuba 0.6 refuses others)");
+        continue;
+      }
+      keys.emplace_back(t, compose_transform(k, d_));
+    }
+    if (keys.empty()) {
+      d_.error(Group::Invalid, c.loc, "animation", "<animation> without keyframes");
+      return {};
+    }
+    if (keys.size() > 2)
+      d_.warning(Group::Approximated, c.loc, "animation",
+                 fmt::format("<animation> with {} keyframes: the first (time {}) and the last (time {}) are kept, "
+                             "the motion between them becomes one interpolation", keys.size(), keys.front().first,
+                             keys.back().first));
+    RenderOptions& r = s_.render;
+    const double t0 = keys.front().first, t1 = keys.back().first;
+    if (keys.size() > 1) {
+      if (r.transform_times_given && (r.shutter_open != t0 || r.shutter_close != t1))
+        d_.warning(Group::Approximated, c.loc, "animation",
+                   fmt::format("<animation> keyframes at {}..{}, an earlier one at {}..{}: the IR keeps one time range, "
+                               "the earlier one", t0, t1, r.shutter_open, r.shutter_close));
+      else {
+        r.shutter_open = t0;
+        r.shutter_close = t1;
+        r.transform_times_given = true;
+        r.transform_times_loc = c.loc;
+      }
+    }
+    return AnimatedTransform(keys.front().second, keys.back().second);
   }
 
   // A plugin's parameters and nested objects. Nested objects become entities, referred to
@@ -131,8 +180,7 @@ class Lowerer {
     size_t index = 0;
     for (const XmlNode& c : n.children) {
       if (to_world && is_to_world(c)) {
-        Mat4 m = compose_transform(c, d_);
-        *to_world = AnimatedTransform(m, m);
+        *to_world = to_world_of(c);
         continue;
       }
       if (is_value_tag(c.tag) && value(c, p.params)) continue;
@@ -302,8 +350,7 @@ class Lowerer {
       in.loc = n.loc;
       for (const XmlNode& c : n.children) {
         if (is_to_world(c)) {
-          Mat4 m = compose_transform(c, d_);
-          in.instance_to_world = AnimatedTransform(m, m);
+          in.instance_to_world = to_world_of(c);
         } else if (c.tag == "ref" && s_.find_object(attr(c, "id")) != kNone) {
           in.object = s_.find_object(attr(c, "id"));
         } else {

@@ -348,3 +348,29 @@ TEST_CASE("Mitsuba -> pbrt-v4 BSDFs: specular reflectance as a mix, mixtures, co
   CHECK(pos("dim_black") < pos("dim"));
   CHECK(pos("dim_conductor") < pos("dim"));
 }
+
+TEST_CASE("Mitsuba 0.6 <animation>: two keyframes become the IR's two ends and round-trip; bad ones are errors") {
+  auto l = lower_text(R"(<scene version="0.6.0">
+  <shape type="sphere">
+    <animation name="toWorld">
+      <transform time="0.5"><translate x="1"/></transform>
+      <transform time="2"><translate x="3"/></transform>
+    </animation>
+  </shape>
+</scene>)");
+  REQUIRE_MESSAGE(l->ok, l->diags.render_text(l->sm));
+  const AnimatedTransform& t = l->scene.shapes[0].object_to_world;
+  CHECK(t.animated());
+  CHECK(t.start(0, 3) == 1);
+  CHECK(t.end()(0, 3) == 3);
+  CHECK(l->scene.render.shutter_open == 0.5);
+  CHECK(l->scene.render.shutter_close == 2);
+  auto back = lower_text(write_mitsuba_string(l->scene, Dialect::Mitsuba06));
+  REQUIRE(back->ok);
+  CHECK(canonical(back->scene) == canonical(l->scene));
+
+  auto bad = lower_text(R"(<scene version="0.6.0"><shape type="sphere"><animation name="toWorld">
+    <transform time="1"/><transform time="1"/></animation></shape></scene>)");
+  CHECK_FALSE(bad->ok);
+  CHECK(bad->diags.render_text(bad->sm).find("must increase") != std::string::npos);
+}

@@ -144,3 +144,20 @@ TEST_CASE("light spectra keep their brightness across pbrt-v4's luminance normal
   convert_pbrt(q->scene, q->diags, Dialect::PbrtV3);
   CHECK(q->scene.lights[0].params.find("I")->floats[1] == doctest::Approx(1 / y6500).epsilon(1e-5));
 }
+
+TEST_CASE("pbrt-v4's exposure-time image scale is balanced across versions") {
+  // v3 ignores the shutter's length; v4 multiplies the image by it (film.cpp imagingRatio).
+  auto up = upgraded("Camera \"perspective\" \"float shutteropen\" 0 \"float shutterclose\" 0.25\n"
+                     "Film \"image\" \"float scale\" 2\nWorldBegin\n");
+  CHECK(*up->scene.render.film->params.get_float("iso") == doctest::Approx(800));  // 100 * 2 / 0.25
+  auto plain = upgraded("Camera \"perspective\"\nWorldBegin\n");
+  CHECK_FALSE(plain->scene.render.film->params.get_float("iso"));
+
+  auto p = parse_pbrt("Camera \"perspective\" \"float shutteropen\" 0.5 \"float shutterclose\" 1\n"
+                      "Film \"rgb\" \"float iso\" 400\nWorldBegin\n", "d.pbrt", Dialect::PbrtV4);
+  REQUIRE(p->ok);
+  PassContext ctx{p->scene, p->diags};
+  pbrt_downgrade(ctx);
+  CHECK(*p->scene.render.film->params.get_float("scale") == doctest::Approx(2));  // 400 / 100 * 0.5
+  CHECK_FALSE(p->scene.render.film->params.get_float("iso"));
+}
