@@ -75,6 +75,7 @@ add_library(scenec_passes STATIC
   passes/mitsuba_to_pbrt.cpp
   passes/mitsuba_version.cpp
   passes/mitsuba_plugins.cpp
+  passes/check_mitsuba_params.cpp
   passes/pbrt_to_mitsuba.cpp
   passes/plan_mitsuba_meshes.cpp
   passes/check_asset_paths.cpp
@@ -110,13 +111,15 @@ enable_testing()
 add_subdirectory(tests)
 add_subdirectory(bench)
 
-# The pbrt plugin tables, embedded as string literals (passes/pbrt_schema.cpp).
+# The pbrt and Mitsuba plugin tables, embedded as string literals (passes/pbrt_schema.cpp).
 set(SCHEMA_INC ${CMAKE_BINARY_DIR}/generated/pbrt_schema_data.inc)
 add_custom_command(
   OUTPUT ${SCHEMA_INC}
   COMMAND ${CMAKE_COMMAND} -DOUT=${SCHEMA_INC} -DV3=${CMAKE_SOURCE_DIR}/passes/schema/pbrt-v3.params
-          -DV4=${CMAKE_SOURCE_DIR}/passes/schema/pbrt-v4.params -P ${CMAKE_SOURCE_DIR}/passes/schema/embed.cmake
+          -DV4=${CMAKE_SOURCE_DIR}/passes/schema/pbrt-v4.params -DM06=${CMAKE_SOURCE_DIR}/passes/schema/mitsuba-0.6.params
+          -DM3=${CMAKE_SOURCE_DIR}/passes/schema/mitsuba-3.params -P ${CMAKE_SOURCE_DIR}/passes/schema/embed.cmake
   DEPENDS ${CMAKE_SOURCE_DIR}/passes/schema/pbrt-v3.params ${CMAKE_SOURCE_DIR}/passes/schema/pbrt-v4.params
+          ${CMAKE_SOURCE_DIR}/passes/schema/mitsuba-0.6.params ${CMAKE_SOURCE_DIR}/passes/schema/mitsuba-3.params
           ${CMAKE_SOURCE_DIR}/passes/schema/embed.cmake)
 target_sources(scenec_passes PRIVATE ${SCHEMA_INC})
 target_include_directories(scenec_passes PRIVATE ${CMAKE_BINARY_DIR}/generated)

@@ -10,6 +10,7 @@
 #include "passes/check_asset_paths.hpp"
 #include "passes/check_pbrt_params.hpp"
 #include "passes/legalize_pbrt.hpp"
+#include "passes/check_mitsuba_params.hpp"
 #include "passes/mitsuba_to_pbrt.hpp"
 #include "passes/mitsuba_plugins.hpp"
 #include "passes/mitsuba_version.hpp"
@@ -27,10 +28,26 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
                            const fs::path& input, const fs::path& out_path) {
   const bool writing = !o.lint && !o.emit_ir;
   const Dialect target = o.to == Format::PbrtV3 ? Dialect::PbrtV3 : Dialect::PbrtV4;
+  // A Mitsuba input: the properties its own renderer does not read, reported; when
+  // converted to another version or format they are not converted (Mitsuba ignores them).
+  if (mitsuba_in) {
+    const bool same = is_mitsuba_target(o) ? mitsuba_target(o) == source : !o.to;
+    const UnreadProperty what = same ? UnreadProperty::Keep : UnreadProperty::DropInput;
+    pm.add("check-mitsuba-input-params", [source, what](PassContext& c) { check_mitsuba_params(c.scene, source, c.diags, what); });
+  }
+  // A Mitsuba output: what the conversion wrote that the target's plugins do not read.
+  auto check_output = [&pm](Dialect t) {
+    pm.add("check-mitsuba-plugins", [t](PassContext& c) { check_mitsuba_plugins(c.scene, t, c.diags); });
+    pm.add("check-mitsuba-output-params", [t](PassContext& c) { check_mitsuba_params(c.scene, t, c.diags, UnreadProperty::DropOutput); });
+  };
   if (mitsuba_in && is_mitsuba_target(o)) {
     const Dialect t = mitsuba_target(o);
-    if (source != t) pm.add("mitsuba-version", [t](PassContext& c) { convert_mitsuba_version(c, t); });
-    pm.add("check-mitsuba-plugins", [t](PassContext& c) { check_mitsuba_plugins(c.scene, t, c.diags); });
+    if (source != t) {
+      pm.add("mitsuba-version", [t](PassContext& c) { convert_mitsuba_version(c, t); });
+      check_output(t);
+    } else {
+      pm.add("check-mitsuba-plugins", [t](PassContext& c) { check_mitsuba_plugins(c.scene, t, c.diags); });
+    }
   } else if (is_mitsuba_target(o)) {
     // pbrt -> Mitsuba: in pbrt-v4's vocabulary first, meshes to PLY, then Mitsuba 3's.
     const Dialect t = mitsuba_target(o);
@@ -42,7 +59,7 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
     pm.add("plan-ply-meshes", [po](PassContext& c) { plan_ply_meshes(c, po); });
     pm.add("pbrt-to-mitsuba", [v3 = source == Dialect::PbrtV3](PassContext& c) { pbrt_to_mitsuba(c, v3); });
     if (t == Dialect::Mitsuba06) pm.add("mitsuba-version", [t](PassContext& c) { convert_mitsuba_version(c, t); });
-    pm.add("check-mitsuba-plugins", [t](PassContext& c) { check_mitsuba_plugins(c.scene, t, c.diags); });
+    check_output(t);
   } else if (mitsuba_in) {
     if (o.to) {
       pm.add("mitsuba-to-pbrt", mitsuba_to_pbrt);

@@ -14,6 +14,10 @@ int main(int argc, char** argv) {
   // (measured on the benchmark's block scene: lint 0.34 s -> 0.23 s).
   mallopt(M_TRIM_THRESHOLD, 64 << 20);
   mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  if (argc == 2 && std::strcmp(argv[1], "--support-parameters") == 0) {  // passes/schema/support-parameters.md
+    std::cout << scenec::support_parameters_markdown();
+    return 0;
+  }
   if (argc == 2 && std::strcmp(argv[1], "--support-table") == 0) {  // the README's support table
     std::cout << scenec::support_table_markdown();
     return 0;

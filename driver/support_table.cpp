@@ -36,7 +36,7 @@ std::vector<std::string> plugins(Dialect d, PluginCategory c) {
 }
 
 // A scene holding one plugin (and a shape to carry a material or an area light), at `at`.
-Scene probe(Dialect d, PluginCategory c, const std::string& type, SourceLoc at) {
+Scene probe(Dialect d, PluginCategory c, const std::string& type, SourceLoc at, const Param* extra = nullptr) {
   Scene s;
   s.dialect = d;
   s.world_seen = true;
@@ -51,6 +51,7 @@ Scene probe(Dialect d, PluginCategory c, const std::string& type, SourceLoc at) 
   Plugin p;
   p.type = type;
   p.loc = at;
+  if (extra) p.params.add(*extra);
   switch (c) {
     case PluginCategory::Camera: {
       Camera cam;
@@ -124,11 +125,10 @@ struct Verdict {
   std::string message;
 };
 
-Verdict convert(Dialect from, Dialect to, PluginCategory c, const std::string& type) {
-  const SourceLoc at{0, 1};
-  Scene s = probe(from, c, type, at);
-  DiagnosticEngine d;
+// Runs the command line's passes for `from` -> `to` on `s`; the diagnostics.
+void run_passes(Scene& s, Dialect from, Dialect to, DiagnosticEngine& d) {
   SourceManager sm;
+  sm.add("probe", "probe", make_string_buffer("probe\nparameter\n"));  // file 0: where the probes "are"
   Options o;
   o.lint = true;
   o.input = "probe";
@@ -138,6 +138,13 @@ Verdict convert(Dialect from, Dialect to, PluginCategory c, const std::string& t
   PassContext ctx{s, d};
   PhaseTimer timer;
   pm.run(ctx, timer);
+}
+
+Verdict convert(Dialect from, Dialect to, PluginCategory c, const std::string& type) {
+  const SourceLoc at{0, 1};
+  Scene s = probe(from, c, type, at);
+  DiagnosticEngine d;
+  run_passes(s, from, to, d);
   Verdict v{'y', {}};
   for (const Diagnostic& x : d.all()) {
     // Notes say nothing about the plugin; a file the probe cannot provide (a mesh to read)
@@ -153,7 +160,134 @@ Verdict convert(Dialect from, Dialect to, PluginCategory c, const std::string& t
   return v;
 }
 
+// A value of a schema parameter's type for a probe: its default where the table gives a
+// usable one (so that the probe asks for nothing unusual), else a plain value.
+std::optional<Param> probe_param(const SchemaParam& sp, SourceLoc at) {
+  if (sp.name == "-") return std::nullopt;  // nested objects: the plugin rows cover them
+  std::string_view type = sp.type;
+  if (type.starts_with("texture|")) type.remove_prefix(8);
+  type = type.substr(0, type.find('|'));
+  std::string def = sp.default_value.substr(0, sp.default_value.find(' '));
+  std::vector<float> nums;
+  for (std::string_view rest = sp.default_value; !rest.empty();) {
+    size_t a = rest.find_first_not_of(" [],(");
+    if (a == std::string_view::npos) break;
+    rest.remove_prefix(a);
+    size_t b = rest.find_first_of(" [],()");
+    char* end = nullptr;
+    std::string tok(rest.substr(0, b));
+    float f = std::strtof(tok.c_str(), &end);
+    if (end != tok.c_str() && *end == 0) nums.push_back(f);
+    else break;
+    rest.remove_prefix(b == std::string_view::npos ? rest.size() : b);
+  }
+  auto num = [&](float fallback) { return nums.empty() ? fallback : nums[0]; };
+  // Arrays ("[4] ..." in the table): windows and bounds, as [0, 1] x [0, 1] (or pixels 0..1).
+  if (sp.default_value.starts_with("[") && (type == "float" || type == "integer")) {
+    const int n = std::atoi(sp.default_value.c_str() + 1);
+    std::vector<float> v;
+    for (int i = 0; i < n; ++i) v.push_back(n == 4 ? float(i % 2) : 0.5f);
+    if (type == "integer") {
+      std::vector<int32_t> iv(v.begin(), v.end());
+      return ParamList::make_int(sp.name, iv, at);
+    }
+    return ParamList::make_float(sp.name, v, at);
+  }
+  if (type == "float") return ParamList::make_float(sp.name, {num(0.5f)}, at);
+  if (type == "integer") return ParamList::make_int(sp.name, {int32_t(num(1))}, at);
+  if (type == "bool" || type == "boolean") return ParamList::make_bool(sp.name, def != "false", at);
+  if (type == "string") {
+    std::string v = def.empty() || def == "-" ? "probe" : def;
+    if (size_t a = sp.default_value.find('('); a != std::string::npos && sp.default_value.find('|', a) != std::string::npos) {
+      std::string_view list(sp.default_value);
+      list = list.substr(a + 1, list.find(')', a) - a - 1);
+      if (list.find(v) == std::string_view::npos) v = std::string(list.substr(0, list.find('|')));
+    }
+    return ParamList::make_string(sp.name, {v}, at);
+  }
+  if (type == "spectrum" || type == "rgb") return ParamList::make_typed(ParamType::Rgb, sp.name, {0.5f, 0.5f, 0.5f}, at);
+  auto three = [&](ParamType t) {
+    std::vector<float> v = nums.size() >= 3 ? std::vector<float>(nums.begin(), nums.begin() + 3) : std::vector<float>{0, 0, 1};
+    return ParamList::make_typed(t, sp.name, v, at);
+  };
+  if (type == "point" || type == "point3") return three(ParamType::Point3);
+  if (type == "vector" || type == "vector3") return three(ParamType::Vector3);
+  if (type == "normal" || type == "normal3") return three(ParamType::Normal3);
+  if (type == "point2") return ParamList::make_typed(ParamType::Point2, sp.name, {0, 0}, at);
+  if (type == "vector2") return ParamList::make_typed(ParamType::Vector2, sp.name, {0, 0}, at);
+  return std::nullopt;  // textures, transforms, nested objects: covered by the plugin rows
+}
+
+const PluginSchema* schema_of(Dialect d, PluginCategory c, const std::string& type) {
+  if (is_mitsuba(d) && c == PluginCategory::AreaLight) c = PluginCategory::Light;
+  return find_plugin_schema(d, c, type);
+}
+
 }  // namespace
+
+// One row per parameter of every plugin (from the plugin tables), with the same probes.
+std::string support_parameters_markdown() {
+  const Source sources[] = {{Dialect::PbrtV3, "pbrt-v3"}, {Dialect::PbrtV4, "pbrt-v4"}, {Dialect::Mitsuba06, "Mitsuba 0.6"},
+                            {Dialect::Mitsuba3, "Mitsuba 3"}};
+  const Dialect targets[] = {Dialect::PbrtV3, Dialect::PbrtV4, Dialect::Mitsuba06, Dialect::Mitsuba3};
+  std::string out =
+      "# What becomes of every parameter\n\nGenerated by `scenec --support-parameters` (do not edit; "
+      "`tests/support_table_test.sh` checks it). For each plugin parameter in the plugin tables "
+      "(`passes/schema/*.params`), a one-plugin scene with that parameter set (to its default where the table "
+      "gives one) is converted with the command line's passes, and the diagnostics about the parameter decide: "
+      "✓ converts exactly (no diagnostic), ≈ approximated (how: the note), ✗ not carried (why: the note), "
+      "– the plugin itself is not carried (see the README's plugin table). Parameters that name textures or "
+      "nested objects are covered by the plugin table.\n";
+  const SourceLoc plugin_at{0, 1}, param_at{0, 2};
+  for (const Source& src : sources) {
+    std::vector<Dialect> ts;
+    for (Dialect t : targets)
+      if (t != src.dialect) ts.push_back(t);
+    out += fmt::format("\n## From {}\n\n| kind | plugin | parameter |", src.title);
+    for (Dialect t : ts) out += fmt::format(" {} |", dialect_name(t));
+    out += "\n|---|---|---|";
+    for (size_t i = 0; i < ts.size(); ++i) out += "---|";
+    out += "\n";
+    std::string notes;
+    for (PluginCategory c : kCategories) {
+      const std::string kind = is_mitsuba(src.dialect) ? std::string(mitsuba_tag(c)) : std::string(category_name(c));
+      for (const std::string& type : plugins(src.dialect, c)) {
+        const PluginSchema* schema = schema_of(src.dialect, c, type);
+        if (!schema) continue;
+        std::vector<Verdict> plugin_verdict;
+        for (Dialect t : ts) plugin_verdict.push_back(convert(src.dialect, t, c, type));
+        for (const SchemaParam& sp : schema->params) {
+          auto value = probe_param(sp, param_at);
+          if (!value) continue;
+          out += fmt::format("| {} | `{}` | `{}` |", kind, type, sp.name);
+          for (size_t i = 0; i < ts.size(); ++i) {
+            if (plugin_verdict[i].mark == 'n') {
+              out += " – |";
+              continue;
+            }
+            Scene s = probe(src.dialect, c, type, plugin_at, &*value);
+            DiagnosticEngine d;
+            run_passes(s, src.dialect, ts[i], d);
+            Verdict v{'y', {}};
+            for (const Diagnostic& x : d.all()) {
+              if (x.severity == Severity::Note || x.group == Group::Io || (x.key != sp.name && x.loc != param_at)) continue;
+              if (x.group == Group::Approximated) {
+                if (v.mark == 'y') v = {'~', x.message};
+              } else if (v.mark != 'n') {
+                v = {'n', x.message};
+              }
+            }
+            out += v.mark == 'y' ? " ✓ |" : v.mark == '~' ? " ≈ |" : " ✗ |";
+            if (v.mark != 'y') notes += fmt::format("- {} `{}` `{}` → {}: {}\n", kind, type, sp.name, dialect_name(ts[i]), v.message);
+          }
+          out += "\n";
+        }
+      }
+    }
+    if (!notes.empty()) out += "\n<details><summary>notes</summary>\n\n" + notes + "\n</details>\n";
+  }
+  return out;
+}
 
 std::string support_table_markdown() {
   const Source sources[] = {{Dialect::PbrtV3, "pbrt-v3"}, {Dialect::PbrtV4, "pbrt-v4"}, {Dialect::Mitsuba06, "Mitsuba 0.6"},

@@ -9,5 +9,7 @@
 namespace scenec {
 
 std::string support_table_markdown();
+// The same for every parameter of every plugin (passes/schema/support-parameters.md).
+std::string support_parameters_markdown();
 
 }  // namespace scenec

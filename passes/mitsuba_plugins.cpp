@@ -18,7 +18,7 @@ const std::vector<Row>& table() {
       {C::Material,
        {"diffuse", "roughdiffuse", "dielectric", "thindielectric", "roughdielectric", "conductor", "roughconductor",
         "plastic", "roughplastic", "coating", "roughcoating", "bumpmap", "phong", "ward", "mixturebsdf", "blendbsdf",
-        "mask", "twosided", "difftrans", "hk", "irawan", "null"},
+        "mask", "twosided", "difftrans", "hk", "irawan", "null", "normalmap"},
        {"diffuse", "dielectric", "thindielectric", "roughdielectric", "conductor", "roughconductor", "plastic",
         "roughplastic", "bumpmap", "normalmap", "blendbsdf", "mask", "twosided", "null", "hair", "measured", "polarizer",
         "retarder", "circular", "measured_polarized", "pplastic", "principled", "principledthin"}},
@@ -75,6 +75,7 @@ std::string_view mitsuba_tag(PluginCategory c) {
     case PluginCategory::Material: return "bsdf";
     case PluginCategory::SpectrumTexture: return "texture";
     case PluginCategory::Medium: return "medium";
+    case PluginCategory::Phase: return "phase";
     default: return "object";
   }
 }

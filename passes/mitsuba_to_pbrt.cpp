@@ -179,6 +179,18 @@ void Converter::camera() {
     // pbrt's fov spans the shorter image axis.
     double shorter = std::min(half_w, half_h);
     out.add(ParamList::make_float("fov", {float(2 * std::atan(shorter) / kDeg)}, c.loc));
+    // Mitsuba 3's principal point offset is added to the position sample, in units of the
+    // (cropped) image, y downward: pbrt's screen window moves by it (in units of the
+    // shorter half-axis, y upward).
+    const double ox = in.num({"principal_point_offset_x"}).value_or(0), oy = in.num({"principal_point_offset_y"}).value_or(0);
+    if (ox != 0 || oy != 0) {
+      double rx = 1, ry = 1;
+      if (const Param* pb = s_.render.film ? s_.render.film->params.find("pixelbounds") : nullptr; pb && pb->ints.size() == 4)
+        rx = (pb->ints[1] - pb->ints[0]) / double(width_), ry = (pb->ints[3] - pb->ints[2]) / double(height_);
+      const double x1 = a >= 1 ? a : 1, y1 = a >= 1 ? 1 : 1 / a;
+      const double dx = 2 * x1 * ox * rx, dy = -2 * y1 * oy * ry;
+      out.add(ParamList::make_float("screenwindow", {float(-x1 + dx), float(x1 + dx), float(-y1 + dy), float(y1 + dy)}, c.loc));
+    }
     if (c.type == "thinlens") {
       if (auto r = in.num({"apertureRadius", "aperture_radius"})) out.add(ParamList::make_float("lensradius", {float(*r)}));
       if (auto f = in.num({"focusDistance", "focus_distance"})) out.add(ParamList::make_float("focaldistance", {float(*f)}));
@@ -199,7 +211,9 @@ void Converter::camera() {
     d_.warning(Group::Unsupported, c.loc, c.type, fmt::format("sensor \"{}\" has no pbrt camera: a perspective camera is used", c.type));
     c.type = "perspective";
   }
-  in.consume({"nearClip", "near_clip", "farClip", "far_clip"});  // pbrt has no clipping planes: harmless when default
+  // pbrt has no clipping planes (harmless when default); a focus distance without a lens
+  // changes nothing.
+  in.consume({"nearClip", "near_clip", "farClip", "far_clip", "focusDistance", "focus_distance"});
   report_unused(c, d_, "sensor");
   c.params = std::move(out);
 }
@@ -243,6 +257,15 @@ void Converter::film() {
   ParamList out;
   out.add(ParamList::make_int("xresolution", {width_}, f.loc));
   out.add(ParamList::make_int("yresolution", {height_}, f.loc));
+  // The crop window in pixels: pbrt-v4's pixelbounds (the downgrade makes it a cropwindow).
+  if (auto cw = in.num({"cropWidth", "crop_width"}), ch = in.num({"cropHeight", "crop_height"}); cw || ch) {
+    const int x0 = int(in.num({"cropOffsetX", "crop_offset_x"}).value_or(0));
+    const int y0 = int(in.num({"cropOffsetY", "crop_offset_y"}).value_or(0));
+    const int w = int(cw.value_or(width_ - x0)), h = int(ch.value_or(height_ - y0));
+    out.add(ParamList::make_int("pixelbounds", {x0, x0 + w, y0, y0 + h}, f.loc));
+  } else {
+    in.consume({"cropOffsetX", "crop_offset_x", "cropOffsetY", "crop_offset_y"});  // without a size they crop nothing
+  }
   std::string ext = f.type == "ldrfilm" ? "png" : "exr";
   if (auto ff = in.str({"fileFormat", "file_format"})) ext = *ff == "openexr" ? "exr" : *ff;
   out.add(ParamList::make_string("filename", {"scene." + ext}, f.loc));
@@ -384,12 +407,18 @@ void Converter::material(uint32_t index) {
     in.consume({"specularReflectance", "specular_reflectance", "specularTransmittance", "specular_transmittance"});
     t = t == "thindielectric" ? "thindielectric" : "dielectric";
   } else if (t == "conductor" || t == "roughconductor") {
-    std::string preset = in.str({"material"}).value_or("Cu");
-    if (preset == "none") {
+    // Mitsuba 0.6's conductor defaults to copper; Mitsuba 3's to material "none": eta 0,
+    // k 1, a perfect mirror (conductor.cpp in each). Given eta and k replace the preset's.
+    // In 0.6 a given eta or k replaces the preset's one; in 3 it means material "none".
+    const bool v3 = s_.dialect == Dialect::Mitsuba3;
+    const Param* e = in.get({"eta"});
+    const Param* k = in.get({"k"});
+    std::string preset = in.str({"material"}).value_or(v3 ? "none" : "Cu");
+    if (preset == "none" && !e && !k) {
       out.add(ParamList::make_typed(ParamType::Rgb, "reflectance", {1, 1, 1}, m.loc));  // a perfect mirror
-    } else if (const Param* e = in.get({"eta"}); e && in.get({"k"})) {
-      out.add(*spectrum(e, "eta"));
-      out.add(*spectrum(in.get({"k"}), "k"));
+    } else if (preset == "none" || (e && k)) {
+      out.add(e ? *spectrum(e, "eta") : ParamList::make_typed(ParamType::Rgb, "eta", {0, 0, 0}, m.loc));
+      out.add(k ? *spectrum(k, "k") : ParamList::make_typed(ParamType::Rgb, "k", {1, 1, 1}, m.loc));
     } else {
       static const std::string_view kNamed[] = {"Ag", "Al", "Au", "Cu", "CuZn", "MgO", "TiO2"};
       bool known = std::find(std::begin(kNamed), std::end(kNamed), preset) != std::end(kNamed);
@@ -401,8 +430,8 @@ void Converter::material(uint32_t index) {
       pe.type = ParamType::Spectrum;
       Param pk = ParamList::make_string("k", {fmt::format("metal-{}-k", preset)}, m.loc);
       pk.type = ParamType::Spectrum;
-      out.add(pe);
-      out.add(pk);
+      out.add(e ? *spectrum(e, "eta") : pe);  // 0.6: one given, the other from the preset
+      out.add(k ? *spectrum(k, "k") : pk);
     }
     roughness(t == "roughconductor");
     in.consume({"extEta", "ext_eta"});
@@ -615,6 +644,13 @@ void Converter::material(uint32_t index) {
         d_.warning(Group::Unsupported, m.loc, "normalmap", "a normal map that is not an image file has no pbrt form: dropped");
       } else {
         copy.params.set(ParamList::make_string("normalmap", {*file}, m.loc));
+        // pbrt-v4 reads a normal map at (u, 1 - v) with no uv transform: the same texels as
+        // Mitsuba only when the bitmap's uv transform was that flip (its imagemap has none).
+        const ParamList& tp = s_.textures[ti].params;
+        if (tp.has("uscale") || tp.has("vscale") || tp.has("udelta") || tp.has("vdelta"))
+          d_.warning(Group::Approximated, m.loc, "normalmap",
+                     "pbrt-v4 reads normal maps at (u, 1 - v) without a uv transform; Mitsuba reads this one through its "
+                     "to_uv (at (u, v) when none): the map lands elsewhere (flipped vertically when Mitsuba has no to_uv)");
       }
     }
     const std::string copy_name = copy.name;
@@ -691,6 +727,7 @@ void Converter::shape(Shape& sh) {
     sh.type = "trianglemesh";
   };
   in.consume({"flipNormals", "flip_normals"});
+  if (sh.type == "rectangle" || sh.type == "cube") in.consume({"faceNormals", "face_normals"});  // flat faces already
   if (sh.type == "rectangle") {
     mesh({{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}}, {0, 1, 2, 0, 2, 3}, {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {0, 0, 1}},
          {0, 0, 1, 0, 1, 1, 0, 1});
@@ -719,10 +756,19 @@ void Converter::shape(Shape& sh) {
     const Param* c = in.get({"center"});
     Vec3 center = c ? Vec3(c->floats[0], c->floats[1], c->floats[2]) : Vec3::Zero();
     out.add(ParamList::make_float("radius", {float(in.num({"radius"}).value_or(1))}, sh.loc));
-    frame(translate(center));
-    sh.reverse_orientation = flip;
+    // Mitsuba's sphere has v = 0 at +z, pbrt's at -z: a mirror in z gives the same uv at
+    // the same point. pbrt's normal then follows the mirrored frame inward unless reversed
+    // (reverseOrientation ^ transformSwapsHandedness); Mitsuba's points out unless flipped.
+    Mat4 mirror = Mat4::Identity();
+    mirror(2, 2) = -1;
+    frame(translate(center) * mirror);
+    const bool swaps = sh.object_to_world.start.block<3, 3>(0, 0).determinant() < 0;
+    sh.reverse_orientation = flip != swaps;
   } else if (sh.type == "disk") {
     out.add(ParamList::make_float("radius", {1}, sh.loc));
+    if (material_uses_textures(s_, sh.material))
+      d_.warning(Group::Approximated, sh.loc, "disk",
+                 "a textured disk: Mitsuba's disk uv is (radius, angle), pbrt's (angle, 1 - radius): the texture lands elsewhere");
     sh.reverse_orientation = flip;
   } else if (sh.type == "cylinder") {
     const Param* a = in.get({"p0"});
@@ -911,8 +957,10 @@ void Converter::texture(Texture& t) {
   ParamList out;
   // The uv transform: 0.6's u' = u·uscale + uoffset, or Mitsuba 3's to_uv (scale and
   // translation; a rotation or shear has no pbrt form), as pbrt's uscale/udelta (s = su·u + du),
-  // times `k` checks per unit.
-  auto uv = [&](double k) {
+  // times `k` checks per unit. Images: Mitsuba looks up (u, v) with v = 0 at the image's
+  // top row, pbrt with v = 0 at its bottom (pbrt-v3 flips images at load, pbrt-v4 reads at
+  // 1 - t): `flip_v` makes pbrt's t = 1 - v' so that both read the same texel at the same uv.
+  auto uv = [&](double k, bool flip_v = false) {
     double su = in.num({"uscale"}).value_or(1), sv = in.num({"vscale"}).value_or(1);
     double du = in.num({"uoffset"}).value_or(0), dv = in.num({"voffset"}).value_or(0);
     if (const Param* m = in.get({"to_uv", "toUV"}); m && m->floats.size() == 16) {
@@ -921,6 +969,7 @@ void Converter::texture(Texture& t) {
       if (f[1] != 0 || f[4] != 0)
         d_.warning(Group::Unsupported, m->loc, m->name, "a rotated or sheared uv transform has no pbrt form: its scale and offset are kept");
     }
+    if (flip_v) sv = -sv, dv = 1 - dv;
     if (su * k != 1 || sv * k != 1 || du != 0 || dv != 0) {
       out.add(ParamList::make_float("uscale", {float(k * su)}, t.loc));
       out.add(ParamList::make_float("vscale", {float(k * sv)}, t.loc));
@@ -930,8 +979,7 @@ void Converter::texture(Texture& t) {
   };
   if (t.type == "bitmap") {
     if (auto f = in.str({"filename"})) out.add(ParamList::make_string("filename", {*f}, t.loc));
-    d_.warning(Group::Approximated, t.loc, "bitmap", "bitmap -> imagemap: check the v orientation on analytic shapes (DESIGN.md: image v origin)");
-    uv(1);
+    uv(1, /*flip_v=*/true);
     if (auto ft = in.str({"filterType", "filter_type"})) {
       const std::string f = *ft == "nearest" ? "point" : *ft;  // ewa, trilinear, bilinear as they are
       out.add(ParamList::make_string("filter", {f}, t.loc));

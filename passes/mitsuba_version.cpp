@@ -216,6 +216,10 @@ class Upgrade {
     distribution();
     if (m.type == "diffuse") {
       e.rename("diffuse_reflectance", "reflectance");
+    } else if (m.type == "normalmap") {
+      // 0.6 takes its normal texture under any name, Mitsuba 3 as "normalmap".
+      for (Param& q : m.params.items())
+        if (q.type == ParamType::Texture) q.name = "normalmap";
     } else if (m.type == "roughdiffuse") {
       e.approximated({}, "roughdiffuse", "Mitsuba 3 has no roughdiffuse (Oren-Nayar): diffuse, without the roughness");
       m.type = "diffuse";
@@ -447,8 +451,6 @@ class Downgrade {
       m.type = "mixturebsdf";
       m.params.add(ParamList::make_string("weights", {fmt::format("{}, {}", 1 - w, w)}, m.loc));
       if (m.params.find("weight")) e.unsupported({}, "weight", "a textured blend weight has no 0.6 form");
-    } else if (m.type == "normalmap") {
-      e.unsupported({}, "normalmap", "Mitsuba 0.6 has no normalmap: the wrapped BSDF is used without it");
     } else if (m.type == "principled" || m.type == "principledthin" || m.type == "pplastic" || m.type == "polarizer" ||
                m.type == "retarder" || m.type == "circular" || m.type == "measured_polarized" || m.type == "measured") {
       e.unsupported({}, m.type, fmt::format("Mitsuba 0.6 has no {} BSDF: kept, and Mitsuba 0.6 will refuse it", m.type));

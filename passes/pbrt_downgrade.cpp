@@ -151,6 +151,20 @@ void downgrade_options(Scene& s, DiagnosticEngine& d) {
       e.params().erase("iso");
       e.params().add(ParamList::make_float("scale", {float(iso.value_or(100) / 100 * (t > 0 ? t : 1))}));
     }
+    // pbrt-v4's pixelbounds as the v3 cropwindow: fractions f with ceil(resolution * f) the
+    // bound (film.cpp in both), chosen so that float rounding cannot move a bound.
+    if (Param* pb = e.get("pixelbounds"); pb && pb->ints.size() == 4) {
+      const int res[2] = {e.params().get_int("xresolution").value_or(1280), e.params().get_int("yresolution").value_or(720)};
+      std::vector<float> crop;
+      for (int i = 0; i < 4; ++i) {
+        const int px = pb->ints[i], n = res[i / 2];
+        const float f = float(px) / float(n);
+        crop.push_back(std::ceil(float(n) * f) == float(px) ? f : (float(px) - 0.5f) / float(n));
+      }
+      const SourceLoc at = pb->loc;
+      e.params().erase("pixelbounds");
+      e.params().add(ParamList::make_float("cropwindow", std::move(crop), at));
+    }
     for (auto n : {"sensor", "whitebalance", "savefp16", "exposuretime"})
       if (Param* p = e.get(n)) e.unsupported(p->loc, n, fmt::format("pbrt-v3 film has no \"{}\": dropped", n)), e.params().erase(n);
   }
@@ -223,6 +237,11 @@ void downgrade_light(Plugin& l, DiagnosticEngine& d) {
       e.approximated(p->loc, name, fmt::format("pbrt-v4 normalizes \"{}\" to luminance 1 and pbrt-v3 does not; the "
                                                "luminance of this spectrum is not known here", name));
     }
+  }
+  // pbrt-v4's light scale is a float, pbrt-v3's a spectrum.
+  if (Param* sc = e.get("scale"); sc && sc->type == ParamType::Float && sc->floats.size() == 1) {
+    sc->type = ParamType::Rgb;
+    sc->floats = {sc->floats[0], sc->floats[0], sc->floats[0]};
   }
   if (Param* f = e.get("filename"); f && l.type == "infinite") {
     f->name = "mapname";

@@ -18,8 +18,8 @@ struct NameHash {
 };
 // Per category, plugin name -> schema (ordered for plugin_names, hashed for lookups).
 struct Tables {
-  std::array<std::map<std::string, PluginSchema, std::less<>>, size_t(PluginCategory::Medium) + 1> by_category;
-  std::array<std::unordered_map<std::string, const PluginSchema*, NameHash, std::equal_to<>>, size_t(PluginCategory::Medium) + 1>
+  std::array<std::map<std::string, PluginSchema, std::less<>>, kPluginCategoryCount> by_category;
+  std::array<std::unordered_map<std::string, const PluginSchema*, NameHash, std::equal_to<>>, kPluginCategoryCount>
       index;
 };
 
@@ -37,6 +37,13 @@ std::optional<PluginCategory> category_from(std::string_view s) {
   if (s == "texture_float") return PluginCategory::FloatTexture;
   if (s == "texture_spectrum") return PluginCategory::SpectrumTexture;
   if (s == "medium") return PluginCategory::Medium;
+  // Mitsuba's tags
+  if (s == "sensor") return PluginCategory::Camera;
+  if (s == "rfilter") return PluginCategory::Filter;
+  if (s == "emitter") return PluginCategory::Light;
+  if (s == "bsdf") return PluginCategory::Material;
+  if (s == "texture") return PluginCategory::SpectrumTexture;
+  if (s == "phase") return PluginCategory::Phase;
   return std::nullopt;
 }
 
@@ -63,9 +70,14 @@ Tables load(std::string_view text) {
 }
 
 const Tables& tables(Dialect d) {
-  static const Tables v3 = load(kPbrtV3Params);
-  static const Tables v4 = load(kPbrtV4Params);
-  return d == Dialect::PbrtV3 ? v3 : v4;
+  switch (d) {
+    case Dialect::PbrtV3: { static const Tables t = load(kPbrtV3Params); return t; }
+    case Dialect::PbrtV4: { static const Tables t = load(kPbrtV4Params); return t; }
+    case Dialect::Mitsuba06: { static const Tables t = load(kMitsuba06Params); return t; }
+    case Dialect::Mitsuba3: break;
+  }
+  static const Tables t = load(kMitsuba3Params);
+  return t;
 }
 
 }  // namespace
@@ -85,6 +97,7 @@ std::string_view category_name(PluginCategory c) {
     case PluginCategory::FloatTexture: return "float texture";
     case PluginCategory::SpectrumTexture: return "spectrum texture";
     case PluginCategory::Medium: return "medium";
+    case PluginCategory::Phase: return "phase function";
   }
   return "?";
 }
@@ -103,7 +116,7 @@ const PluginSchema* find_plugin_schema(Dialect d, PluginCategory c, std::string_
     const PluginSchema* schema = nullptr;
     bool valid = false;
   };
-  thread_local std::array<std::array<Last, size_t(PluginCategory::Medium) + 1>, 4> cache;
+  thread_local std::array<std::array<Last, kPluginCategoryCount>, 4> cache;
   Last& last = cache[size_t(d) & 3][size_t(c)];
   if (last.valid && last.name == plugin) return last.schema;
   auto& t = tables(d).index[size_t(c)];

@@ -1,6 +1,7 @@
-// What each pbrt-v3 and pbrt-v4 plugin reads: its parameters, their types and defaults.
-// The tables are data (passes/schema/pbrt-v{3,4}.params, read off each renderer's Create
-// functions; the files' headers say from which source files), compiled into the binary.
+// What each pbrt-v3, pbrt-v4, Mitsuba 0.6 and Mitsuba 3 plugin reads: its parameters, their
+// types and defaults. The tables are data (passes/schema/*.params, read off each renderer's
+// Create functions or constructors; the files' headers say from which source files),
+// compiled into the binary. Mitsuba's tables are keyed by XML tag (bsdf, emitter, ...).
 // Used to find input parameters nothing reads and to check what a target accepts.
 #pragma once
 #include <optional>
@@ -16,7 +17,9 @@ namespace scenec {
 enum class PluginCategory : uint8_t {
   Camera, Sampler, Film, Filter, Integrator, Accelerator, Shape, Light, AreaLight, Material,
   FloatTexture, SpectrumTexture, Medium,
+  Phase,  // Mitsuba's phase functions (nested in a medium)
 };
+constexpr size_t kPluginCategoryCount = size_t(PluginCategory::Phase) + 1;
 std::string_view category_name(PluginCategory c);
 
 struct SchemaParam {

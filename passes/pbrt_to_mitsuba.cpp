@@ -122,7 +122,8 @@ class Converter {
   // Materials that got a twosided wrapper: index of the wrapped BSDF, to print first.
   std::vector<uint32_t> inner_of_;
   std::vector<uint32_t> masks_;
-  std::vector<uint32_t> bump_of_;  // per material: its bumpmap BSDF, printed after the inner one  // mask BSDFs made for alpha cut-outs, printed before the shapes
+  std::vector<uint32_t> bump_of_;     // per material: its bumpmap or normalmap BSDF, printed after the inner one
+  std::vector<uint32_t> texture_of_;  // per material: a texture made for it (a normal map), printed before it
 };
 
 void Converter::film() {
@@ -135,7 +136,12 @@ void Converter::film() {
   height_ = int(in.num("yresolution").value_or(720));
   out.add(ParamList::make_int("width", {width_}, f.loc));
   out.add(ParamList::make_int("height", {height_}, f.loc));
-  if (const Param* c = in.get("cropwindow"); c && c->floats.size() == 4) {
+  if (const Param* pb = in.get("pixelbounds"); pb && pb->ints.size() == 4) {
+    out.add(ParamList::make_int("crop_offset_x", {pb->ints[0]}, pb->loc));
+    out.add(ParamList::make_int("crop_offset_y", {pb->ints[2]}, pb->loc));
+    out.add(ParamList::make_int("crop_width", {pb->ints[1] - pb->ints[0]}, pb->loc));
+    out.add(ParamList::make_int("crop_height", {pb->ints[3] - pb->ints[2]}, pb->loc));
+  } else if (const Param* c = in.get("cropwindow"); c && c->floats.size() == 4) {
     int x0 = int(std::ceil(width_ * c->floats[0])), x1 = int(std::ceil(width_ * c->floats[1]));
     int y0 = int(std::ceil(height_ * c->floats[2])), y1 = int(std::ceil(height_ * c->floats[3]));
     out.add(ParamList::make_int("crop_offset_x", {x0}, c->loc));
@@ -175,10 +181,40 @@ void Converter::camera() {
   }
   in.consume({"shutteropen", "shutterclose"});
   if (c.type == "perspective") {
-    // pbrt's fov spans the shorter image axis: Mitsuba's fov_axis "smaller" (DESIGN.md §3).
-    out.add(ParamList::make_float("fov", {float(in.num("fov").value_or(90))}, c.loc));
-    out.add(ParamList::make_string("fov_axis", {"smaller"}, c.loc));
+    const double fov = in.num("fov").value_or(90);
     const double lens = in.num("lensradius").value_or(0);
+    if (const Param* sw = in.get("screenwindow"); sw && sw->floats.size() == 4) {
+      // The screen window in units of tan(fov / 2) of the shorter axis: its width spans the
+      // image, so Mitsuba's fov is along x; its center is Mitsuba 3's principal point offset,
+      // in units of the (cropped) image size, y downward (perspective.cpp adds it to the
+      // position sample).
+      const double x0 = sw->floats[0], x1 = sw->floats[1], y0 = sw->floats[2], y1 = sw->floats[3];
+      const double a = double(width_) / height_;
+      out.add(ParamList::make_float("fov", {float(2 * std::atan(std::tan(fov * kDeg / 2) * (x1 - x0) / 2) / kDeg)}, c.loc));
+      out.add(ParamList::make_string("fov_axis", {"x"}, c.loc));
+      if (std::abs((x1 - x0) / (y1 - y0) - a) > 1e-6 * a)
+        d_.warning(Group::Approximated, sw->loc, "screenwindow",
+                   "the screen window's aspect differs from the film's: Mitsuba keeps square pixels (the width is kept)");
+      double rx = 1, ry = 1;  // the crop's share of the image
+      if (const Plugin* f = s_.render.film ? &*s_.render.film : nullptr) {
+        rx = f->params.get_int("crop_width").value_or(width_) / double(width_);
+        ry = f->params.get_int("crop_height").value_or(height_) / double(height_);
+      }
+      const double ox = (x0 + x1) / 2 / (x1 - x0) / rx, oy = -(y0 + y1) / 2 / (y1 - y0) / ry;
+      if (std::abs(ox) > 1e-9 || std::abs(oy) > 1e-9) {
+        if (lens > 0)
+          d_.warning(Group::Unsupported, sw->loc, "screenwindow",
+                     "an off-center screen window with a lens: Mitsuba's thinlens has no principal point offset: centered");
+        else {
+          out.add(ParamList::make_float("principal_point_offset_x", {float(ox)}, sw->loc));
+          out.add(ParamList::make_float("principal_point_offset_y", {float(oy)}, sw->loc));
+        }
+      }
+    } else {
+      // pbrt's fov spans the shorter image axis: Mitsuba's fov_axis "smaller" (DESIGN.md §3).
+      out.add(ParamList::make_float("fov", {float(fov)}, c.loc));
+      out.add(ParamList::make_string("fov_axis", {"smaller"}, c.loc));
+    }
     if (lens > 0) {
       c.type = "thinlens";
       out.add(ParamList::make_float("aperture_radius", {float(lens)}, c.loc));
@@ -186,8 +222,6 @@ void Converter::camera() {
     } else {
       in.consume({"focaldistance"});
     }
-    if (const Param* sw = in.get("screenwindow"))
-      d_.warning(Group::Unsupported, sw->loc, "screenwindow", "an explicit screenwindow has no Mitsuba form yet: dropped");
   } else if (c.type == "orthographic") {
     // pbrt sees the screen window (default: [-a, a] x [-1, 1] for a = W/H >= 1, the shorter
     // axis spanning [-1, 1]); Mitsuba sees [-1, 1] x [-1/a, 1/a] scaled by its to_world
@@ -197,12 +231,13 @@ void Converter::camera() {
     if (const Param* sw = in.get("screenwindow"); sw && sw->floats.size() == 4)
       x0 = sw->floats[0], x1 = sw->floats[1], y0 = sw->floats[2], y1 = sw->floats[3];
     const double hw = (x1 - x0) / 2, hh = (y1 - y0) / 2;
-    if (std::abs(x1 + x0) > 1e-9 || std::abs(y1 + y0) > 1e-9)
-      d_.warning(Group::Unsupported, c.loc, "screenwindow", "an off-center screen window has no Mitsuba orthographic form: centered");
     if (std::abs(hw / hh - a) > 1e-6 * a)
       d_.warning(Group::Approximated, c.loc, "screenwindow",
                  "the screen window's aspect differs from the film's: Mitsuba's follows the film (the height is kept)");
     Mat4 m = c.camera_to_world.start;
+    // An off-center window is a camera moved in its own plane (screen units are camera
+    // units in an orthographic view).
+    m.block<3, 1>(0, 3) += m.block<3, 1>(0, 0) * ((x0 + x1) / 2) + m.block<3, 1>(0, 1) * ((y0 + y1) / 2);
     m.block<3, 1>(0, 0) *= hh * a;
     m.block<3, 1>(0, 1) *= hh * a;
     c.camera_to_world = AnimatedTransform(m, m);
@@ -319,10 +354,13 @@ void Converter::texture(Texture& t) {
   forget_lookups(t);
   In in{t.params};
   ParamList out;
-  // pbrt's (s, t) = (su·u + du, sv·v + dv): Mitsuba's to_uv = translate(d)·scale(s).
-  auto uv = [&](double k) {
-    const double su = in.num("uscale").value_or(1), sv = in.num("vscale").value_or(1);
-    const double du = in.num("udelta").value_or(0), dv = in.num("vdelta").value_or(0);
+  // pbrt's (s, t) = (su·u + du, sv·v + dv): Mitsuba's to_uv = translate(d)·scale(s). Images
+  // are read with t = 0 at the bottom row in pbrt, v = 0 at the top in Mitsuba: `flip_v`
+  // adds v' = 1 - t so that both read the same texel at the same uv.
+  auto uv = [&](double k, bool flip_v = false) {
+    double su = in.num("uscale").value_or(1), sv = in.num("vscale").value_or(1);
+    double du = in.num("udelta").value_or(0), dv = in.num("vdelta").value_or(0);
+    if (flip_v) sv = -sv, dv = 1 - dv;
     if (su * k == 1 && sv * k == 1 && du * k == 0 && dv * k == 0) return;
     Mat4 m = Mat4::Identity();
     m(0, 0) = su * k;
@@ -347,9 +385,7 @@ void Converter::texture(Texture& t) {
       d_.warning(Group::Approximated, t.loc, "scale", "imagemap \"scale\" dropped: Mitsuba 3 has no scale texture");
     if (in.flag("invert", false))
       d_.warning(Group::Unsupported, t.loc, "invert", "imagemap \"invert\" has no Mitsuba form: dropped");
-    d_.warning(Group::Approximated, t.loc, "imagemap",
-               "imagemap -> bitmap: check the v orientation on analytic shapes (DESIGN.md: image v origin)");
-    uv(1);
+    uv(1, /*flip_v=*/true);
     t.type = "bitmap";
   } else if (t.type == "checkerboard" && in.num("dimension").value_or(2) == 2) {
     // DESIGN.md §3: pbrt has one check per unit and tex1 in the even cell, Mitsuba two and color0.
@@ -508,8 +544,20 @@ void Converter::material(uint32_t index) {
       d_.warning(Group::Unsupported, d->loc, "displacement", "this bump map has no Mitsuba form here: dropped");
     }
   }
-  if (const Param* n = in.get("normalmap"))
-    d_.warning(Group::Unsupported, n->loc, "normalmap", "normal maps are not converted to Mitsuba yet: dropped");
+  // A normal map (pbrt-v4: an image file, read linearly at (u, 1 - v) in the dpdu/n frame):
+  // Mitsuba's normalmap BSDF, same frame, around a raw bitmap read at the same texel.
+  std::string normal_file;
+  if (const Param* n = in.get("normalmap"); n && !n->strings.empty() && !n->strings[0].empty()) {
+    if (!wrap) {
+      d_.warning(Group::Unsupported, n->loc, "normalmap", "this normal map has no Mitsuba form here: dropped");
+    } else {
+      normal_file = n->strings[0];
+      if (!bump_texture.empty()) {
+        d_.warning(Group::Approximated, n->loc, "normalmap", "a normal map and a bump map: pbrt-v4 uses the normal map only, so does the conversion");
+        bump_texture.clear();
+      }
+    }
+  }
   report_unused(m, d_, "material");
   if (m.name.empty()) m.name = fmt::format("material_{}", index);
   m.type = t;
@@ -529,6 +577,31 @@ void Converter::material(uint32_t index) {
   std::string wrapped = inner.name;
   s_.materials.push_back(std::move(inner));
   inner_of_[index] = uint32_t(s_.materials.size() - 1);
+  if (!normal_file.empty()) {
+    Texture map;
+    map.type = "bitmap";
+    map.name = name + "_normalmap";
+    map.loc = loc;
+    map.params.add(ParamList::make_string("filename", {normal_file}, loc));
+    map.params.add(ParamList::make_bool("raw", true, loc));
+    Mat4 flip = Mat4::Identity();
+    flip(1, 1) = -1;
+    flip(1, 3) = 1;
+    map.params.add(make_matrix_param("to_uv", flip, loc));
+    s_.textures.push_back(std::move(map));
+    Material nm;
+    nm.type = "normalmap";
+    nm.name = name + "_normalmapped";
+    nm.loc = loc;
+    nm.params.add(ParamList::make_texture("normalmap", name + "_normalmap", loc));
+    nm.params.add(ParamList::make_ref("bsdf", wrapped, loc));
+    wrapped = nm.name;
+    s_.materials.push_back(std::move(nm));
+    bump_of_.resize(s_.materials.size(), kNone);
+    bump_of_[index] = uint32_t(s_.materials.size() - 1);
+    texture_of_.resize(s_.materials.size(), kNone);
+    texture_of_[index] = uint32_t(s_.textures.size() - 1);
+  }
   if (!bump_texture.empty()) {
     Material bump;
     bump.type = "bumpmap";
@@ -555,9 +628,17 @@ void Converter::shape(Shape& sh) {
   };
   if (sh.type == "sphere") {
     out.add(ParamList::make_float("radius", {float(in.num("radius").value_or(1))}, sh.loc));
+    // pbrt's sphere has v = 0 at -z, Mitsuba's at +z (both u from +x counterclockwise): a
+    // mirror in z gives the same uv at the same point. Mitsuba's sphere normals stay outward.
+    Mat4 mirror = Mat4::Identity();
+    mirror(2, 2) = -1;
+    frame(mirror);
     if (in.get("zmin") || in.get("zmax") || in.get("phimax"))
       d_.warning(Group::Unsupported, sh.loc, "zmin", "a partial sphere (zmin, zmax, phimax) is written whole");
   } else if (sh.type == "disk") {
+    if (material_uses_textures(s_, sh.material))
+      d_.warning(Group::Approximated, sh.loc, "disk",
+                 "a textured disk: pbrt's disk uv is (angle, 1 - radius), Mitsuba's (radius, angle): the texture lands elsewhere");
     // Mitsuba's disk is the unit disk in z = 0.
     const double r = in.num("radius").value_or(1), h = in.num("height").value_or(0);
     Mat4 w = Mat4::Identity();
@@ -855,6 +936,7 @@ void Converter::run() {
   for (const EntityRef& e : s_.order) {
     switch (e.kind) {
       case EntityRef::Kind::Material:
+        if (e.index < texture_of_.size() && texture_of_[e.index] != kNone) order.push_back({EntityRef::Kind::Texture, texture_of_[e.index]});
         if (e.index < inner_of_.size() && inner_of_[e.index] != kNone) order.push_back({EntityRef::Kind::Material, inner_of_[e.index]});
         if (e.index < bump_of_.size() && bump_of_[e.index] != kNone) order.push_back({EntityRef::Kind::Material, bump_of_[e.index]});
         order.push_back(e);

@@ -45,3 +45,20 @@ void for_each_transform(Scene& s, const TransformVisitor& visit) {
 }
 
 }  // namespace scenec
+
+namespace scenec {
+
+bool material_uses_textures(const Scene& s, uint32_t material, int depth) {
+  if (material == kNone || material >= s.materials.size() || depth > 16) return false;
+  for (const Param& p : s.materials[material].params.items()) {
+    if (p.type == ParamType::Texture) return true;
+    // Nested materials: Mitsuba refs, pbrt-v4 mix "materials", pbrt-v3 namedmaterial1/2.
+    if (p.type == ParamType::String)
+      for (const std::string& name : p.strings)
+        if (uint32_t m = s.find_material(name); m != kNone && m != material && material_uses_textures(s, m, depth + 1))
+          return true;
+  }
+  return false;
+}
+
+}  // namespace scenec

@@ -18,4 +18,7 @@ void for_each_plugin(Scene& s, const PluginVisitor& visit);
 using TransformVisitor = std::function<void(const Plugin& holder, AnimatedTransform&)>;
 void for_each_transform(Scene& s, const TransformVisitor& visit);
 
+// Whether a material, or one nested in it, reads a texture.
+bool material_uses_textures(const Scene& s, uint32_t material, int depth = 0);
+
 }  // namespace scenec

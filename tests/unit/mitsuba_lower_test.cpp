@@ -374,3 +374,22 @@ TEST_CASE("Mitsuba 0.6 <animation>: two keyframes become the IR's two ends and r
   CHECK_FALSE(bad->ok);
   CHECK(bad->diags.render_text(bad->sm).find("must increase") != std::string::npos);
 }
+
+TEST_CASE("Mitsuba conductors: 0.6 defaults to copper, Mitsuba 3 to a perfect mirror; a lone eta or k keeps the rest") {
+  auto pbrt_of = [](const std::string& xml) {
+    auto l = lower_text(xml);
+    REQUIRE(l->ok);
+    PassContext ctx{l->scene, l->diags};
+    mitsuba_to_pbrt(ctx);
+    return std::move(l->scene.materials[0].params);
+  };
+  ParamList v06 = pbrt_of(R"(<scene version="0.6.0"><bsdf type="conductor" id="c"/></scene>)");
+  CHECK(v06.get_string("eta") == "metal-Cu-eta");
+  ParamList v3 = pbrt_of(R"(<scene version="3.0.0"><bsdf type="conductor" id="c"/></scene>)");
+  REQUIRE(v3.find("reflectance"));
+  CHECK(v3.find("reflectance")->floats == std::vector<float>{1, 1, 1});
+  ParamList k_only = pbrt_of(R"(<scene version="3.0.0"><bsdf type="conductor" id="c"><rgb name="k" value="2"/></bsdf></scene>)");
+  CHECK(k_only.find("eta")->floats == std::vector<float>{0, 0, 0});
+  ParamList k06 = pbrt_of(R"(<scene version="0.6.0"><bsdf type="conductor" id="c"><rgb name="k" value="2"/></bsdf></scene>)");
+  CHECK(k06.get_string("eta") == "metal-Cu-eta");
+}

@@ -116,3 +116,80 @@ Shape "sphere" "float alpha" 0.25
   auto back = test::parse_pbrt(test::write_pbrt_string(b, Dialect::PbrtV4), "b.pbrt", Dialect::PbrtV4);
   CHECK_MESSAGE(back->ok, back->diagnostics());
 }
+
+namespace {
+// pbrt -> Mitsuba 3 -> pbrt: the scene pbrt reads back.
+Scene round_trip(const std::string& text, DiagnosticEngine*& diags, std::unique_ptr<There>& keep) {
+  keep = to_mitsuba(text);
+  PassContext ctx{keep->back, keep->d};
+  mitsuba_to_pbrt(ctx);
+  diags = &keep->d;
+  return std::move(keep->back);
+}
+const Texture& texture_named(const Scene& s, const std::string& name) {
+  const uint32_t i = s.find_texture(name);
+  REQUIRE(i != kNone);
+  return s.textures[i];
+}
+}  // namespace
+
+TEST_CASE("pbrt <-> Mitsuba: off-center screen windows, pixel bounds and principal points carry over") {
+  const std::string text =
+      "Film \"rgb\" \"integer xresolution\" 400 \"integer yresolution\" 200 \"integer pixelbounds\" [100 300 20 180]\n"
+      "Camera \"perspective\" \"float fov\" 30 \"float screenwindow\" [-1.8 2.2 -0.6 1.4]\nWorldBegin\n";
+  DiagnosticEngine* d;
+  std::unique_ptr<There> keep;
+  Scene back = round_trip(text, d, keep);
+  const Camera& c = *back.render.camera;
+  CHECK(c.params.get_float("fov").value_or(0) == doctest::Approx(30).epsilon(1e-5));
+  const Param* sw = c.params.find("screenwindow");
+  REQUIRE(sw);
+  const float want[4] = {-1.8f, 2.2f, -0.6f, 1.4f};
+  for (int i = 0; i < 4; ++i) CHECK(sw->floats[i] == doctest::Approx(want[i]).epsilon(1e-5));
+  const Param* pb = back.render.film->params.find("pixelbounds");
+  REQUIRE(pb);
+  CHECK(pb->ints == std::vector<int32_t>{100, 300, 20, 180});
+}
+
+TEST_CASE("pbrt <-> Mitsuba: images are read at the same texel (v flipped in the uv transform), spheres get the same uv") {
+  const std::string text =
+      "WorldBegin\nTexture \"img\" \"spectrum\" \"imagemap\" \"string filename\" \"a.png\" \"float vscale\" 2\n"
+      "Texture \"chk\" \"spectrum\" \"checkerboard\" \"float vscale\" 2\n"
+      "Material \"diffuse\" \"texture reflectance\" \"img\"\nShape \"sphere\"\n";
+  auto t = to_mitsuba(text);
+  // Mitsuba: v' = 1 - t with pbrt's t = 2v: to_uv row 1 = (0, -2, 0, 1).
+  const Param* m = texture_named(t->back, "img").params.find("to_uv");
+  REQUIRE(m);
+  CHECK(m->floats[5] == -2);
+  CHECK(m->floats[7] == 1);
+  // The checkerboard is procedural: no flip (two Mitsuba checks per pbrt check).
+  const Param* k = texture_named(t->back, "chk").params.find("to_uv");
+  REQUIRE(k);
+  CHECK(k->floats[5] == 1);
+  CHECK(k->floats[7] == 0);
+  // The sphere is mirrored in z, its normals outward in Mitsuba (no flip_normals).
+  const Shape& sh = t->back.shapes[0];
+  CHECK(sh.object_to_world.start(2, 2) == -1);
+  CHECK_FALSE(sh.params.get_bool("flip_normals").value_or(false));
+
+  DiagnosticEngine* d;
+  std::unique_ptr<There> keep;
+  Scene back = round_trip(text, d, keep);
+  CHECK(texture_named(back, "img").params.get_float("vscale") == 2);
+  CHECK(texture_named(back, "img").params.get_float("vdelta").value_or(0) == 0);
+  CHECK(back.shapes[0].object_to_world.start == Mat4::Identity());
+  CHECK_FALSE(back.shapes[0].reverse_orientation);
+}
+
+TEST_CASE("pbrt-v4 normal maps become Mitsuba normalmap BSDFs reading the same texels") {
+  auto t = to_mitsuba("WorldBegin\nMaterial \"diffuse\" \"string normalmap\" \"n.png\"\nShape \"sphere\"\n");
+  const Texture& map = texture_named(t->back, "material_0_normalmap");
+  CHECK(map.type == "bitmap");
+  CHECK(map.params.get_bool("raw") == true);
+  REQUIRE(map.params.find("to_uv"));
+  CHECK(map.params.find("to_uv")->floats[5] == -1);
+  const uint32_t nm = t->back.find_material("material_0_normalmapped");
+  REQUIRE(nm != kNone);
+  CHECK(t->back.materials[nm].type == "normalmap");
+  CHECK(t->back.materials[nm].params.find("normalmap")->type == ParamType::Texture);
+}

@@ -30,6 +30,10 @@
     </emitter>
     <texture type="bitmap" id="tile">
         <string name="filename" value="tile.png"/>
+        <float name="uscale" value="1"/>
+        <float name="vscale" value="-1"/>
+        <float name="uoffset" value="0"/>
+        <float name="voffset" value="1"/>
     </texture>
     <bsdf type="roughplastic" id="a_bsdf">
         <string name="distribution" value="ggx"/>
@@ -52,6 +56,9 @@
     </bsdf>
     <shape type="sphere">
         <float name="radius" value="1"/>
+        <transform name="toWorld">
+            <matrix value="1 0 0 0 0 1 0 0 0 0 -1 0 0 0 0 1"/>
+        </transform>
         <ref id="m"/>
     </shape>
     <bsdf type="conductor" id="material_3_bsdf">

@@ -30,6 +30,9 @@
     </emitter>
     <texture type="bitmap" id="tile">
         <string name="filename" value="tile.png"/>
+        <transform name="to_uv">
+            <matrix value="1 0 0 0 0 -1 0 1 0 0 1 0 0 0 0 1"/>
+        </transform>
     </texture>
     <bsdf type="roughplastic" id="a_bsdf">
         <string name="distribution" value="ggx"/>
@@ -52,6 +55,9 @@
     </bsdf>
     <shape type="sphere">
         <float name="radius" value="1"/>
+        <transform name="to_world">
+            <matrix value="1 0 0 0 0 1 0 0 0 0 -1 0 0 0 0 1"/>
+        </transform>
         <ref id="m"/>
     </shape>
     <bsdf type="conductor" id="material_3_bsdf">
