@@ -73,6 +73,7 @@ class Upgrade {
     if (r.sampler) sampler(*r.sampler);
     if (r.integrator) integrator(*r.integrator);
     if (r.camera) sensor(*r.camera);
+    for (auto& m : s_.materials) bump_scale(m);
     for (auto& t : s_.textures) texture(t);
     for (auto& m : s_.materials) material(m);
     for (auto& m : s_.media) medium(m);
@@ -201,6 +202,46 @@ class Upgrade {
     } else if (t.type == "scale") {
       e.approximated({}, "scale", "Mitsuba 3 has no scale texture: the scaled texture is used as it is (the factor is lost)");
     }
+  }
+
+  // 0.6 scales a bump map's heights with a `scale` texture around it, which Mitsuba 3 lacks;
+  // Mitsuba 3's bumpmap has a `scale` of its own: the factor moves there. The scale texture
+  // goes when nothing else uses it.
+  void bump_scale(Material& m) {
+    if (m.type != "bumpmap") return;
+    for (Param& q : m.params.items()) {
+      if (q.type != ParamType::Texture || q.strings.empty()) continue;
+      const uint32_t ti = s_.find_texture(q.strings[0]);
+      if (ti == kNone || s_.textures[ti].type != "scale") continue;
+      const Texture& t = s_.textures[ti];
+      const auto k = t.params.get_float("scale");
+      const Param* inner = nullptr;
+      for (const Param& p : t.params.items())
+        if (p.type == ParamType::Texture && !p.strings.empty()) inner = &p;
+      if (!k || !inner) continue;  // a spectrum factor or a constant: left to the texture pass
+      const std::string scaled = t.name, target = inner->strings[0];
+      q.strings[0] = target;
+      m.params.set(ParamList::make_float("scale", {*k * m.params.float_or("scale", 1.f)}, t.loc));
+      if (!texture_used(scaled)) {
+        std::erase_if(s_.order, [&](const EntityRef& e) { return e.kind == EntityRef::Kind::Texture && e.index == ti; });
+        s_.textures[ti].type.clear();  // gone: no pass looks at it again
+      }
+      return;
+    }
+  }
+  bool texture_used(const std::string& name) const {
+    auto uses = [&](const Plugin& p) {
+      for (const Param& q : p.params.items())
+        if (q.type == ParamType::Texture && !q.strings.empty() && q.strings[0] == name) return true;
+      return false;
+    };
+    for (const Material& m : s_.materials)
+      if (uses(m)) return true;
+    for (const Texture& t : s_.textures)
+      if (uses(t)) return true;
+    for (const Shape& sh : s_.shapes)
+      if (uses(sh)) return true;
+    return false;
   }
 
   void material(Material& m) {
@@ -385,6 +426,7 @@ class Downgrade {
       }
     }
     for (auto& t : s_.textures) texture(t);
+    for (uint32_t i = 0; i < s_.materials.size(); ++i) bump_scale(i);
     for (auto& m : s_.materials) material(m);
     for (auto& m : s_.media) medium(m);
     for (auto& l : s_.lights) emitter(l);
@@ -442,6 +484,33 @@ class Downgrade {
       }
     }
   }
+  // Mitsuba 3's bumpmap scales its height texture by `scale`; 0.6's bumpmap reads the
+  // texture as it is, so the factor goes into a 0.6 `scale` texture around it.
+  void bump_scale(uint32_t mi) {
+    Material& m = s_.materials[mi];
+    const Param* sc = m.params.find("scale");
+    if (m.type != "bumpmap" || !sc) return;
+    const float k = sc->floats.empty() ? 1.f : sc->floats[0];
+    const SourceLoc at = sc->loc;
+    m.params.erase("scale");
+    if (k == 1) return;
+    for (Param& q : m.params.items()) {
+      if (q.type != ParamType::Texture || q.strings.empty()) continue;
+      Texture t;
+      t.type = "scale";
+      t.name = m.name + "_height";
+      t.loc = at;
+      t.params.add(ParamList::make_float("scale", {k}, at));
+      t.params.add(ParamList::make_texture("texture", q.strings[0], at));
+      q.strings[0] = t.name;
+      s_.textures.push_back(std::move(t));
+      auto it = std::find_if(s_.order.begin(), s_.order.end(),
+                             [&](const EntityRef& e) { return e.kind == EntityRef::Kind::Material && e.index == mi; });
+      s_.order.insert(it, {EntityRef::Kind::Texture, uint32_t(s_.textures.size() - 1)});
+      return;
+    }
+  }
+
   void material(Material& m) {
     PluginEdit e(m, d_, kM06);
     if (m.type == "diffuse") return;

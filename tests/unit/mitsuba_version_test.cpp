@@ -156,3 +156,24 @@ TEST_CASE("0.6 -> 3: what else Mitsuba 3 refuses in real 0.x scenes (DESIGN.md's
   CHECK(s.lights[0].params.find("sun_radius_scale") == nullptr);
   CHECK(c->text.find("will refuse") == std::string::npos);
 }
+
+TEST_CASE("bump strength: 0.6's scale texture <-> Mitsuba 3's bumpmap scale") {
+  auto up = convert(R"(<scene version="0.6.0"><bsdf type="bumpmap" id="b">
+    <texture type="scale"><float name="scale" value="0.05"/><texture type="bitmap"><string name="filename" value="h.png"/></texture></texture>
+    <bsdf type="diffuse"/></bsdf></scene>)", Dialect::Mitsuba3);
+  const Material& b = up->scene.materials[up->scene.find_material("b")];
+  CHECK(param(b, "scale").floats[0] == doctest::Approx(0.05));
+  CHECK(up->text.find("scale texture") == std::string::npos);  // nothing lost, nothing refused
+  CHECK(up->text.find("will refuse") == std::string::npos);
+  for (const EntityRef& e : up->scene.order)
+    if (e.kind == EntityRef::Kind::Texture) CHECK(up->scene.textures[e.index].type == "bitmap");
+
+  auto down = convert(R"(<scene version="3.0.0"><texture type="bitmap" id="h"><string name="filename" value="h.png"/></texture>
+    <bsdf type="bumpmap" id="b"><ref id="h"/><float name="scale" value="0.05"/><bsdf type="diffuse"/></bsdf></scene>)",
+                      Dialect::Mitsuba06);
+  const Material& d = down->scene.materials[down->scene.find_material("b")];
+  CHECK_FALSE(d.params.find("scale"));
+  const Texture& s = down->scene.textures[down->scene.find_texture("b_height")];
+  CHECK(s.type == "scale");
+  CHECK(param(s, "scale").floats[0] == doctest::Approx(0.05));
+}
