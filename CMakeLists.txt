@@ -76,6 +76,7 @@ add_library(scenec_passes STATIC
   passes/mitsuba_version.cpp
   passes/mitsuba_plugins.cpp
   passes/check_mitsuba_params.cpp
+  passes/sun_position.cpp
   passes/pbrt_to_mitsuba.cpp
   passes/plan_mitsuba_meshes.cpp
   passes/check_asset_paths.cpp

@@ -1,6 +1,7 @@
 #include "passes/mitsuba_to_pbrt.hpp"
 
 #include "passes/plugin_walk.hpp"
+#include "passes/sun_position.hpp"
 
 #include <algorithm>
 #include <array>
@@ -844,11 +845,28 @@ void Converter::light(Light& l) {
     // converter writes; the sun's radiance from the sky model is not computed). The sky
     // needs an environment map rendered from the model: not made here.
     if (t != "sky") {
-      Vec3 dir(0, 1, 0);
-      if (const Param* p = in.get({"sunDirection", "sun_direction"}); p && p->floats.size() == 3)
+      // Towards the sun, in world space: sunDirection as given, else from the place and
+      // time (Mitsuba's defaults: Tokyo, 2010-07-10 15:00) in the emitter's frame.
+      Vec3 dir;
+      if (const Param* p = in.get({"sunDirection", "sun_direction"}); p && p->floats.size() == 3) {
         dir = Vec3(p->floats[0], p->floats[1], p->floats[2]);
-      else if (in.get({"latitude", "longitude", "timezone", "year", "month", "day", "hour", "minute", "second"}))
-        d_.warning(Group::Unsupported, l.loc, "latitude", "the sun's position from place and time is not computed: straight up is used");
+      } else {
+        SunTime when;
+        when.latitude = in.num({"latitude"}).value_or(when.latitude);
+        when.longitude = in.num({"longitude"}).value_or(when.longitude);
+        when.timezone = in.num({"timezone"}).value_or(when.timezone);
+        when.year = int(in.num({"year"}).value_or(when.year));
+        when.month = int(in.num({"month"}).value_or(when.month));
+        when.day = int(in.num({"day"}).value_or(when.day));
+        when.hour = in.num({"hour"}).value_or(when.hour);
+        when.minute = in.num({"minute"}).value_or(when.minute);
+        when.second = in.num({"second"}).value_or(when.second);
+        const Vec3 local = sun_direction_local(sun_angles(when), s_.dialect == Dialect::Mitsuba3);
+        dir = (l.light_to_world.start.block<3, 3>(0, 0) * local).normalized();
+        if (local.dot(s_.dialect == Dialect::Mitsuba3 ? Vec3(0, 0, 1) : Vec3(0, 1, 0)) < 0)
+          d_.warning(Group::Approximated, l.loc, "hour", "the sun is below the horizon at this place and time: its light comes from below");
+      }
+      l.light_to_world = AnimatedTransform();  // `dir` is in world space
       in.consume({"latitude", "longitude", "timezone", "year", "month", "day", "hour", "minute", "second"});
       const float s = float(in.num({"sunScale", "sun_scale"}).value_or(1));
       out.add(ParamList::make_typed(ParamType::Point3, "from", {float(dir.x()), float(dir.y()), float(dir.z())}, l.loc));

@@ -16,6 +16,7 @@
 #include "passes/plan_mitsuba_meshes.hpp"
 #include "passes/mitsuba_to_pbrt.hpp"
 #include "passes/pbrt_downgrade.hpp"
+#include "passes/sun_position.hpp"
 #include "tests/support/test_support.hpp"
 
 using namespace scenec;
@@ -392,4 +393,22 @@ TEST_CASE("Mitsuba conductors: 0.6 defaults to copper, Mitsuba 3 to a perfect mi
   CHECK(k_only.find("eta")->floats == std::vector<float>{0, 0, 0});
   ParamList k06 = pbrt_of(R"(<scene version="0.6.0"><bsdf type="conductor" id="c"><rgb name="k" value="2"/></bsdf></scene>)");
   CHECK(k06.get_string("eta") == "metal-Cu-eta");
+}
+
+TEST_CASE("Mitsuba sun: the default place and time give the sun's direction, through toWorld, as a pbrt distant light") {
+  auto l = lower_text(R"(<scene version="0.6.0"><emitter type="sun">
+    <transform name="toWorld"><rotate x="1" angle="-90"/></transform></emitter></scene>)");
+  REQUIRE(l->ok);
+  PassContext ctx{l->scene, l->diags};
+  mitsuba_to_pbrt(ctx);
+  const Light& sun = l->scene.lights[0];
+  CHECK(sun.type == "distant");
+  CHECK(sun.light_to_world.is_identity());
+  const Param* from = sun.params.find("from");
+  REQUIRE(from);
+  // Tokyo, 2010-07-10 15:00 in 0.6's frame (y up), rotated -90 degrees about x: (x, y, z) -> (x, z, -y).
+  const Eigen::Vector3d local = sun_direction_local(sun_angles(SunTime{}), false);
+  CHECK(from->floats[0] == doctest::Approx(local.x()).epsilon(1e-5));
+  CHECK(from->floats[2] == doctest::Approx(-local.y()).epsilon(1e-5));
+  CHECK(from->floats[1] == doctest::Approx(local.z()).epsilon(1e-5));
 }

@@ -10,6 +10,7 @@
 #include "passes/pbrt_upgrade.hpp"
 #include "passes/photometry.hpp"
 #include "passes/roughness.hpp"
+#include "passes/sun_position.hpp"
 #include "tests/support/test_support.hpp"
 
 using namespace scenec;
@@ -160,4 +161,25 @@ TEST_CASE("pbrt-v4's exposure-time image scale is balanced across versions") {
   pbrt_downgrade(ctx);
   CHECK(*p->scene.render.film->params.get_float("scale") == doctest::Approx(2));  // 400 / 100 * 0.5
   CHECK_FALSE(p->scene.render.film->params.get_float("iso"));
+}
+
+TEST_CASE("sun position (PSA): the solstice noon at Greenwich, a morning, and each Mitsuba frame") {
+  constexpr double kDeg = 180 / 3.14159265358979323846;
+  SunTime g;
+  g.latitude = 51.4769, g.longitude = 0, g.timezone = 0, g.year = 2010, g.month = 6, g.day = 21, g.hour = 12;
+  SunAngles noon = sun_angles(g);
+  // Elevation at the June solstice noon: 90 - latitude + 23.44 = 61.96 degrees, in the south.
+  CHECK(90 - noon.zenith * kDeg == doctest::Approx(61.96).epsilon(0.002));
+  CHECK(noon.azimuth * kDeg == doctest::Approx(180).epsilon(0.01));
+  g.hour = 6;
+  SunAngles morning = sun_angles(g);
+  CHECK(morning.azimuth * kDeg > 60);
+  CHECK(morning.azimuth * kDeg < 90);  // east-north-east
+  // The frames: south (azimuth pi) at 60 degrees from the zenith.
+  SunAngles south{60 / kDeg, 180 / kDeg};
+  Eigen::Vector3d v06 = sun_direction_local(south, false), v3 = sun_direction_local(south, true);
+  CHECK(v06.y() == doctest::Approx(0.5));  // 0.6: +y up, south +z
+  CHECK(v06.z() == doctest::Approx(std::sqrt(0.75)));
+  CHECK(v3.z() == doctest::Approx(0.5));  // 3: +z up, south +x
+  CHECK(v3.x() == doctest::Approx(std::sqrt(0.75)));
 }
