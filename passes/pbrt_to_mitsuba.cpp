@@ -1,5 +1,7 @@
 #include "passes/pbrt_to_mitsuba.hpp"
 
+#include <map>
+
 #include "passes/photometry.hpp"
 
 #include "passes/plugin_walk.hpp"
@@ -124,6 +126,7 @@ class Converter {
   std::vector<uint32_t> masks_;
   std::vector<uint32_t> bump_of_;     // per material: its bumpmap or normalmap BSDF, printed after the inner one
   std::vector<uint32_t> texture_of_;  // per material: a texture made for it (a normal map), printed before it
+  std::map<std::string, Param> constant_of_;  // constant textures, by name: their users take the value
 };
 
 void Converter::film() {
@@ -395,6 +398,12 @@ void Converter::texture(Texture& t) {
     else out.add(rgb("color1", 0, 0, 0, t.loc));
     uv(0.5);
     in.consume({"dimension"});
+  } else if (t.type == "constant" && in.get("value") && !in.get("value")->floats.empty() &&
+             in.get("value")->type != ParamType::Texture) {
+    // A constant: its users take the value itself (below), exactly.
+    constant_of_[t.name] = *in.get("value");
+    t.type.clear();
+    return;
   } else {
     d_.warning(Group::Unsupported, t.loc, t.type,
                fmt::format("texture \"{}\" has no Mitsuba 3 equivalent yet: a 0.5 gray bitmap would be needed; the texture "
@@ -410,6 +419,26 @@ void Converter::texture(Texture& t) {
 void Converter::material(uint32_t index) {
   Material& m = s_.materials[index];
   forget_lookups(m);
+  if (m.type == "coatedconductor") {
+    // Mitsuba 3 has no coated conductor (0.6's coating is not written either): the metal
+    // under the coat, its own parameters, without the clear coat's extra reflection.
+    const bool coat_reported = [&] {
+      for (const Param& q : m.params.items())
+        if (q.name.rfind("interface.", 0) == 0 || q.name == "thickness" || q.name == "albedo" || q.name == "g") return true;
+      return false;
+    }();
+    d_.warning(Group::Approximated, m.loc, "coatedconductor",
+               fmt::format("coatedconductor -> the conductor under the coat (Mitsuba has no coated metal): the clear "
+                           "coat ({}) is left out", coat_reported ? "its reflection and its parameters" : "its reflection"));
+    ParamList metal;
+    for (Param& q : m.params.items()) {
+      if (q.name.rfind("conductor.", 0) == 0) q.name = q.name.substr(10);
+      else if (q.name != "reflectance" && q.name != "remaproughness" && q.name != "normalmap" && q.name != "displacement") continue;
+      metal.add(std::move(q));
+    }
+    m.params = std::move(metal);
+    m.type = "conductor";
+  }
   In in{m.params};
   ParamList out;
   std::string t = m.type;
@@ -880,9 +909,15 @@ void Converter::run() {
       if (q.type == ParamType::Texture && !q.strings.empty()) {
         uint32_t t = s_.find_texture(q.strings[0]);
         if (t != kNone && s_.textures[t].type.empty()) {
-          q.type = ParamType::Rgb;
+          auto c = constant_of_.find(q.strings[0]);
           q.strings.clear();
-          q.floats = {0.5f, 0.5f, 0.5f};
+          if (c != constant_of_.end()) {
+            q.type = c->second.type;
+            q.floats = c->second.floats;
+          } else {
+            q.type = ParamType::Rgb;
+            q.floats = {0.5f, 0.5f, 0.5f};
+          }
         }
       }
   };
