@@ -193,3 +193,19 @@ TEST_CASE("pbrt-v4 normal maps become Mitsuba normalmap BSDFs reading the same t
   CHECK(t->back.materials[nm].type == "normalmap");
   CHECK(t->back.materials[nm].params.find("normalmap")->type == ParamType::Texture);
 }
+
+TEST_CASE("pbrt -> Mitsuba: a constant texture's users take its value; a coated conductor keeps its metal") {
+  auto t = to_mitsuba("WorldBegin\nTexture \"c\" \"spectrum\" \"constant\" \"rgb value\" [0.1 0.2 0.3]\n"
+                      "Material \"diffuse\" \"texture reflectance\" \"c\"\nShape \"sphere\"\n"
+                      "Material \"coatedconductor\" \"spectrum conductor.eta\" \"metal-Au-eta\" \"spectrum conductor.k\" \"metal-Au-k\"\n"
+                      "Shape \"sphere\"\n");
+  const Material& d = t->back.materials[t->back.find_material("material_0_bsdf")];
+  const Param* r = d.params.find("reflectance");
+  REQUIRE(r);
+  CHECK(r->type == ParamType::Rgb);
+  CHECK(r->floats == std::vector<float>{0.1f, 0.2f, 0.3f});
+  CHECK(t->back.find_texture("c") == kNone);
+  const Material& c = t->back.materials[t->back.find_material("material_1_bsdf")];
+  CHECK(c.type == "conductor");
+  CHECK(c.params.get_string("material") == "Au");
+}
