@@ -118,9 +118,11 @@ add_custom_command(
   OUTPUT ${SCHEMA_INC}
   COMMAND ${CMAKE_COMMAND} -DOUT=${SCHEMA_INC} -DV3=${CMAKE_SOURCE_DIR}/passes/schema/pbrt-v3.params
           -DV4=${CMAKE_SOURCE_DIR}/passes/schema/pbrt-v4.params -DM06=${CMAKE_SOURCE_DIR}/passes/schema/mitsuba-0.6.params
-          -DM3=${CMAKE_SOURCE_DIR}/passes/schema/mitsuba-3.params -P ${CMAKE_SOURCE_DIR}/passes/schema/embed.cmake
+          -DM3=${CMAKE_SOURCE_DIR}/passes/schema/mitsuba-3.params -DLUX=${CMAKE_SOURCE_DIR}/passes/schema/lux.params
+          -P ${CMAKE_SOURCE_DIR}/passes/schema/embed.cmake
   DEPENDS ${CMAKE_SOURCE_DIR}/passes/schema/pbrt-v3.params ${CMAKE_SOURCE_DIR}/passes/schema/pbrt-v4.params
           ${CMAKE_SOURCE_DIR}/passes/schema/mitsuba-0.6.params ${CMAKE_SOURCE_DIR}/passes/schema/mitsuba-3.params
+          ${CMAKE_SOURCE_DIR}/passes/schema/lux.params
           ${CMAKE_SOURCE_DIR}/passes/schema/embed.cmake)
 target_sources(scenec_passes PRIVATE ${SCHEMA_INC})
 target_include_directories(scenec_passes PRIVATE ${CMAKE_BINARY_DIR}/generated)

@@ -40,7 +40,11 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
     pm.add("check-mitsuba-plugins", [t](PassContext& c) { check_mitsuba_plugins(c.scene, t, c.diags); });
     pm.add("check-mitsuba-output-params", [t](PassContext& c) { check_mitsuba_params(c.scene, t, c.diags, UnreadProperty::DropOutput); });
   };
-  if (mitsuba_in && is_mitsuba_target(o)) {
+  if (source == Dialect::Lux) {
+    // LuxRender written back as LuxRender: as read, checked against LuxRender's parameter
+    // tables (conversions to and from it: issue #4).
+    pm.add("check-lux-params", check_pbrt_params);
+  } else if (mitsuba_in && is_mitsuba_target(o)) {
     const Dialect t = mitsuba_target(o);
     if (source != t) {
       pm.add("mitsuba-version", [t](PassContext& c) { convert_mitsuba_version(c, t); });
@@ -132,7 +136,7 @@ bool is_an_input(const SourceManager& sm, const fs::path& p) {
 
 PbrtWriteOptions pbrt_write_options(const Options& o, Dialect source_dialect) {
   PbrtWriteOptions wo;
-  wo.target = o.to == Format::PbrtV3 ? Dialect::PbrtV3 : Dialect::PbrtV4;
+  wo.target = o.to == Format::PbrtV3 ? Dialect::PbrtV3 : o.to == Format::Lux ? Dialect::Lux : Dialect::PbrtV4;
   wo.threads = o.threads;
   wo.header_comment = fmt::format("{} scene, converted by scenec {} from {} ({}).", dialect_name(wo.target), SCENEC_VERSION,
                                   fs::path(o.input).filename().string(), dialect_name(source_dialect));

@@ -89,6 +89,7 @@ std::optional<int> Run::go() {
   pbrt::FrontendOptions fo;
   if (src_ == Format::PbrtV3) fo.force_dialect = Dialect::PbrtV3;
   if (src_ == Format::PbrtV4) fo.force_dialect = Dialect::PbrtV4;
+  if (src_ == Format::Lux) fo.force_dialect = Dialect::Lux;
   if (stream_) {
     fo.windows = &streamed;
     fo.window_entities = o_.stream_window;
@@ -207,13 +208,14 @@ int run_pipeline(const Options& o) {
     return kExitUnsupported;
   }
   const bool mitsuba_in = *src == Format::Mitsuba || *src == Format::Mitsuba06 || *src == Format::Mitsuba3;
-  if (!is_pbrt(*src) && !mitsuba_in) {
-    std::cerr << fmt::format("scenec: error: reading {} is not implemented yet (issue #4)\n", format_name(*src));
-    return kExitUnsupported;
-  }
+  const bool lux_in = *src == Format::Lux;
   const bool mitsuba_out = o.to && (*o.to == Format::Mitsuba || *o.to == Format::Mitsuba06 || *o.to == Format::Mitsuba3);
-  if (o.to && !is_pbrt(*o.to) && !mitsuba_out) {
-    std::cerr << fmt::format("scenec: error: writing {} is not implemented yet (issue #4)\n", format_name(*o.to));
+  const bool lux_out = o.to && *o.to == Format::Lux;
+  // LuxRender (issue #4, first part): read, and written back as LuxRender; converting it to
+  // or from the other formats is still to come.
+  if (lux_in != lux_out && o.to) {
+    std::cerr << fmt::format("scenec: error: converting {} to {} is not implemented yet (issue #4)\n", format_name(*src),
+                             format_name(*o.to));
     return kExitUnsupported;
   }
   if (mitsuba_out && !mitsuba_in && o.output.empty() && !o.lint && !o.emit_ir) {

@@ -179,10 +179,12 @@ void print_shape(Printer& pr, const Scene& s, const Shape& sh, bool canonical) {
   }
   if (canonical && sh.area_light != kNone) {
     print_plugin(pr, "area_light", s.area_lights[sh.area_light]);
+    if (!s.area_lights[sh.area_light].group.empty()) pr.field("light_group", s.area_lights[sh.area_light].group);
     pr.params(s.area_lights[sh.area_light].params);
     pr.close();
   } else if (sh.area_light != kNone) pr.field("area_light", fmt::format("#{}", sh.area_light), std::to_string(sh.area_light));
   pr.flag("reverse_orientation", sh.reverse_orientation);
+  pr.flag("portal", sh.portal);
   if (!sh.inside_medium.empty()) pr.field("inside_medium", sh.inside_medium);
   if (!sh.outside_medium.empty()) pr.field("outside_medium", sh.outside_medium);
   pr.params(sh.params);
@@ -221,6 +223,8 @@ std::string print_ir(const Scene& s, const SourceManager* sm, const IrPrintOptio
   opt("filter", r.filter);
   opt("sampler", r.sampler);
   opt("integrator", r.integrator);
+  opt("volume_integrator", r.volume_integrator);
+  opt("renderer", r.renderer);
   opt("accelerator", r.accelerator);
   if (!r.options.empty()) {
     pr.open("options", {}, {});
@@ -229,6 +233,7 @@ std::string print_ir(const Scene& s, const SourceManager* sm, const IrPrintOptio
   }
   for (size_t i = 0; i < s.area_lights.size() && !o.canonical; ++i) {
     print_plugin(pr, "area_light", s.area_lights[i], fmt::format("#{} \"{}\"", i, s.area_lights[i].type));
+    if (!s.area_lights[i].group.empty()) pr.field("light_group", s.area_lights[i].group);
     pr.params(s.area_lights[i].params);
     pr.close();
   }
@@ -244,7 +249,7 @@ std::string print_ir(const Scene& s, const SourceManager* sm, const IrPrintOptio
       case EntityRef::Kind::Texture: {
         const Texture& t = s.textures[e.index];
         print_plugin(pr, "texture", t,
-                     fmt::format("\"{}\" {} \"{}\"", t.name, t.cls == Texture::Class::Float ? "float" : "spectrum", t.type));
+                     fmt::format("\"{}\" {} \"{}\"", t.name, t.cls == Texture::Class::Float ? "float" : t.cls == Texture::Class::Fresnel ? "fresnel" : "spectrum", t.type));
         pr.transform("object_to_world", t.object_to_world);
         pr.params(t.params);
         pr.close();
@@ -276,6 +281,7 @@ std::string print_ir(const Scene& s, const SourceManager* sm, const IrPrintOptio
         print_plugin(pr, "light", l);
         pr.transform("light_to_world", l.light_to_world);
         if (!l.medium.empty()) pr.field("medium", l.medium);
+        if (!l.group.empty()) pr.field("light_group", l.group);
         pr.params(l.params);
         pr.close();
         break;

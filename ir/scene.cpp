@@ -10,6 +10,7 @@ std::string_view dialect_name(Dialect d) {
     case Dialect::PbrtV4: return "pbrt-v4";
     case Dialect::Mitsuba06: return "mitsuba-0.6";
     case Dialect::Mitsuba3: return "mitsuba-3";
+    case Dialect::Lux: return "lux";
   }
   return "?";
 }

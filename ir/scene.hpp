@@ -16,7 +16,8 @@
 
 namespace scenec {
 
-enum class Dialect : uint8_t { PbrtV3, PbrtV4, Mitsuba06, Mitsuba3 };
+enum class Dialect : uint8_t { PbrtV3, PbrtV4, Mitsuba06, Mitsuba3, Lux };
+constexpr size_t kDialectCount = 5;
 std::string_view dialect_name(Dialect d);
 
 constexpr uint32_t kNone = UINT32_MAX;
@@ -39,7 +40,7 @@ struct Camera : Plugin {
 };
 
 struct Texture : Plugin {
-  enum class Class : uint8_t { Float, Spectrum } cls = Class::Spectrum;
+  enum class Class : uint8_t { Float, Spectrum, Fresnel } cls = Class::Spectrum;  // Fresnel: LuxRender's IOR textures
   std::string name;  // unique in the scene
   AnimatedTransform object_to_world;  // the CTM at definition (3D textures use it)
 };
@@ -59,15 +60,19 @@ struct Medium : Plugin {
 struct Light : Plugin {
   AnimatedTransform light_to_world;
   std::string medium;  // the outside medium at the light
+  std::string group;   // LuxRender's LightGroup ("": the default group)
 };
 
-struct AreaLight : Plugin {};
+struct AreaLight : Plugin {
+  std::string group;  // LuxRender's LightGroup
+};
 
 struct Shape : Plugin {
   AnimatedTransform object_to_world;
   uint32_t material = kNone;    // index into Scene::materials; kNone = the renderer's default
   uint32_t area_light = kNone;  // index into Scene::area_lights
   bool reverse_orientation = false;
+  bool portal = false;  // LuxRender's PortalShape: an opening for the environment light, not a surface
   std::string inside_medium, outside_medium;
 };
 
@@ -110,6 +115,7 @@ struct EntityRef {
 struct RenderOptions {
   std::optional<Camera> camera;
   std::optional<Plugin> film, filter, sampler, integrator, accelerator;
+  std::optional<Plugin> volume_integrator, renderer;  // LuxRender (its SurfaceIntegrator is `integrator`)
   std::optional<std::string> color_space;
   SourceLoc color_space_loc;
   ParamList options;  // pbrt-v4 `Option` values

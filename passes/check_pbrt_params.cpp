@@ -11,6 +11,11 @@ void check_pbrt_params(PassContext& ctx) {
   const Dialect d = ctx.scene.dialect;
   for_each_plugin(ctx.scene, [&](PluginCategory cat, Plugin& p, const Material* shape_material) {
     const PluginSchema* schema = find_plugin_schema(d, cat, p.type);
+    // LuxRender's fresnel textures (IOR for glass2 and metal2) are not in its table.
+    if (!schema && d == Dialect::Lux && cat == PluginCategory::SpectrumTexture) {
+      for (std::string_view f : {"cauchy", "abbe", "fresnelcolor", "sellmeier", "sopra", "luxpop", "preset", "fresnelname"})
+        if (p.type == f) return;
+    }
     if (!schema) {
       // pbrt-v3 reads an empty material type, or "none", as "no material"; v4 as interface.
       if (cat == PluginCategory::Material && (p.type.empty() || p.type == "none")) return;

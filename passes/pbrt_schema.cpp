@@ -44,6 +44,9 @@ std::optional<PluginCategory> category_from(std::string_view s) {
   if (s == "bsdf") return PluginCategory::Material;
   if (s == "texture") return PluginCategory::SpectrumTexture;
   if (s == "phase") return PluginCategory::Phase;
+  // LuxRender's
+  if (s == "volumeintegrator") return PluginCategory::VolumeIntegrator;
+  if (s == "renderer") return PluginCategory::Renderer;
   return std::nullopt;
 }
 
@@ -75,6 +78,7 @@ const Tables& tables(Dialect d) {
     case Dialect::PbrtV4: { static const Tables t = load(kPbrtV4Params); return t; }
     case Dialect::Mitsuba06: { static const Tables t = load(kMitsuba06Params); return t; }
     case Dialect::Mitsuba3: break;
+    case Dialect::Lux: { static const Tables t = load(kLuxParams); return t; }
   }
   static const Tables t = load(kMitsuba3Params);
   return t;
@@ -98,6 +102,8 @@ std::string_view category_name(PluginCategory c) {
     case PluginCategory::SpectrumTexture: return "spectrum texture";
     case PluginCategory::Medium: return "medium";
     case PluginCategory::Phase: return "phase function";
+    case PluginCategory::VolumeIntegrator: return "volume integrator";
+    case PluginCategory::Renderer: return "renderer";
   }
   return "?";
 }
@@ -116,8 +122,8 @@ const PluginSchema* find_plugin_schema(Dialect d, PluginCategory c, std::string_
     const PluginSchema* schema = nullptr;
     bool valid = false;
   };
-  thread_local std::array<std::array<Last, kPluginCategoryCount>, 4> cache;
-  Last& last = cache[size_t(d) & 3][size_t(c)];
+  thread_local std::array<std::array<Last, kPluginCategoryCount>, kDialectCount> cache;
+  Last& last = cache[size_t(d)][size_t(c)];
   if (last.valid && last.name == plugin) return last.schema;
   auto& t = tables(d).index[size_t(c)];
   auto it = t.find(plugin);
@@ -149,7 +155,7 @@ bool schema_type_accepts(std::string_view schema_type, ParamType t) {
       case ParamType::Rgb:
       case ParamType::Xyz:
       case ParamType::Blackbody:
-      case ParamType::Spectrum: return s == "spectrum" || s == "rgb";
+      case ParamType::Spectrum: return s == "spectrum" || s == "rgb" || s == "color";
     }
     return false;
   };

@@ -18,8 +18,9 @@ enum class PluginCategory : uint8_t {
   Camera, Sampler, Film, Filter, Integrator, Accelerator, Shape, Light, AreaLight, Material,
   FloatTexture, SpectrumTexture, Medium,
   Phase,  // Mitsuba's phase functions (nested in a medium)
+  VolumeIntegrator, Renderer,  // LuxRender's
 };
-constexpr size_t kPluginCategoryCount = size_t(PluginCategory::Phase) + 1;
+constexpr size_t kPluginCategoryCount = size_t(PluginCategory::Renderer) + 1;
 std::string_view category_name(PluginCategory c);
 
 struct SchemaParam {

@@ -9,6 +9,8 @@ void for_each_plugin(Scene& s, const PluginVisitor& visit) {
   if (r.filter) visit(PluginCategory::Filter, *r.filter, nullptr);
   if (r.sampler) visit(PluginCategory::Sampler, *r.sampler, nullptr);
   if (r.integrator) visit(PluginCategory::Integrator, *r.integrator, nullptr);
+  if (r.volume_integrator) visit(PluginCategory::VolumeIntegrator, *r.volume_integrator, nullptr);
+  if (r.renderer) visit(PluginCategory::Renderer, *r.renderer, nullptr);
   if (r.accelerator) visit(PluginCategory::Accelerator, *r.accelerator, nullptr);
   for (auto& m : s.materials) visit(PluginCategory::Material, m, nullptr);
   for (auto& t : s.textures)

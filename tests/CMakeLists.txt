@@ -25,6 +25,7 @@ add_executable(scenec_tests
   unit/media_test.cpp
   unit/oracle_test.cpp
   unit/pbrt_to_mitsuba_test.cpp
+  unit/lux_test.cpp
 )
 target_link_libraries(scenec_tests PRIVATE scenec_test_support doctest::doctest)
 add_test(NAME unit COMMAND scenec_tests)

@@ -41,6 +41,28 @@ contains bad-flag "unknown warning group 'bogus'"
 check missing 3 "$scenec" "$tmp/none.pbrt" --to pbrt-v4
 contains missing "cannot read"
 check not-yet 4 "$scenec" "$scene" --to lux -o "$tmp/x.lxs"
+contains not-yet "converting pbrt to lux is not implemented yet (issue #4)"
+# LuxRender: read and written back (conversions to and from it are still to come).
+printf 'LookAt 0 -5 1  0 0 1  0 0 1
+Camera "perspective" "float fov" [40]
+WorldBegin
+LightGroup "sun"
+LightSource "sun" "vector sundir" [0 0 1]
+Material "matte" "color Kd" [0.5 0.5 0.5]
+Shape "sphere"
+WorldEnd
+' >"$tmp/s.lxs"
+check lux-to-lux 0 "$scenec" "$tmp/s.lxs" --to lux -o "$tmp/t.lxs"
+grep -q 'LightGroup "sun"' "$tmp/t.lxs" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: lux -> lux lost the light group"; }
+check lux-lint 0 "$scenec" --lint "$tmp/s.lxs" --to lux
+check lux-to-pbrt 4 "$scenec" "$tmp/s.lxs" --to pbrt-v4 -o "$tmp/t.pbrt"
+contains lux-to-pbrt "converting lux to pbrt-v4 is not implemented yet"
+printf 'WorldBegin
+Shape "sphere" "float radius" [1] "string name" ["a\\q"]
+WorldEnd
+' >"$tmp/bad.lxs"
+check lux-bad-escape 1 "$scenec" "$tmp/bad.lxs" --to lux -o "$tmp/u.lxs"
+contains lux-bad-escape "bad.lxs:2:"
 check mitsuba-needs-o 2 "$scenec" "$scene" --to mitsuba-3
 contains mitsuba-needs-o "needs -o"
 cp "$scene" "$tmp/in.pbrt"

@@ -60,6 +60,17 @@ void append_numbers(std::string& out, const T* v, size_t n, size_t per_line, uns
   for (unsigned t = 1; t < threads; ++t) out += parts[t];
 }
 
+// LuxRender's spelling of a parameter type (its lexer has no rgb, point3, vector3, normal3).
+std::string_view lux_type_name(ParamType t) {
+  switch (t) {
+    case ParamType::Rgb: return "color";
+    case ParamType::Point3: return "point";
+    case ParamType::Vector3: return "vector";
+    case ParamType::Normal3: return "normal";
+    default: return param_type_name(t);
+  }
+}
+
 class Writer {
  public:
   Writer(const Scene& s, OutputSink& out, const PbrtWriteOptions& o) : s_(&s), o_(o), out_(&out), b_(&out.buffer()) {
@@ -88,6 +99,7 @@ class Writer {
   static constexpr uint32_t kUnknownMaterial = kNone - 1;
   void media();
   bool v4() const { return o_.target == Dialect::PbrtV4; }
+  bool lux() const { return o_.target == Dialect::Lux; }
   void flush() { out_->maybe_flush(); }
   void line(std::string_view text) {
     b_->append(size_t(indent_) * 4, ' ');
@@ -112,6 +124,18 @@ class Writer {
     if (!t.animated()) {
       if (t.is_identity()) line("Identity");
       else matrix(t.start);
+    } else if (lux()) {  // LuxRender: a motion block with the two keyframes at their times
+      b_->append(size_t(indent_) * 4, ' ');
+      *b_ += "MotionBegin [ ";
+      append_as_float((*b_), s_->render.shutter_open);
+      *b_ += ' ';
+      append_as_float((*b_), s_->render.shutter_close);
+      *b_ += " ]\n";
+      ++indent_;
+      matrix(t.start);
+      matrix(t.end());
+      --indent_;
+      line("MotionEnd");
     } else {
       line("ActiveTransform StartTime");
       matrix(t.start);
@@ -135,6 +159,19 @@ class Writer {
   }
   void set_media(const std::string& inside, const std::string& outside) {
     if (inside == st_.inside && outside == st_.outside) return;
+    if (lux()) {  // LuxRender sets each side on its own
+      for (int k = 0; k < 2; ++k) {
+        const std::string& want = k ? inside : outside;
+        if (want == (k ? st_.inside : st_.outside)) continue;
+        b_->append(size_t(indent_) * 4, ' ');
+        *b_ += k ? "Interior " : "Exterior ";
+        append_quoted((*b_), want);
+        *b_ += '\n';
+      }
+      st_.inside = inside;
+      st_.outside = outside;
+      return;
+    }
     b_->append(size_t(indent_) * 4, ' ');
     *b_ += "MediumInterface ";
     append_quoted((*b_), inside);
@@ -145,6 +182,14 @@ class Writer {
     st_.outside = outside;
   }
   void set_material(uint32_t m);
+  void set_light_group(const std::string& g) {  // LuxRender
+    if (!lux() || g == st_.group) return;
+    b_->append(size_t(indent_) * 4, ' ');
+    *b_ += "LightGroup ";
+    append_quoted((*b_), g);
+    *b_ += '\n';
+    st_.group = g;
+  }
   void shape(const Shape& sh);
   void material_directive(const Material& m);
 
@@ -173,6 +218,7 @@ class Writer {
     uint32_t material = kNone;
     bool reverse = false;
     std::string inside, outside;
+    std::string group;  // LuxRender's LightGroup
   } st_;
   bool header_done_ = false;
   size_t windows_ = 0;  // world() calls so far
@@ -213,7 +259,7 @@ void Writer::params(const ParamList& list) {
 void Writer::param(const Param& p) {
   *b_ += "\n";
   b_->append(size_t(indent_) * 4 + 4, ' ');
-  std::string decl = std::string(param_type_name(p.type));
+  std::string decl = std::string(lux() ? lux_type_name(p.type) : param_type_name(p.type));
   decl += ' ';
   decl += p.name;
   append_quoted((*b_), decl);
@@ -263,7 +309,7 @@ void Writer::material_directive(const Material& m) {
 void Writer::set_material(uint32_t m) {
   if (m == st_.material) return;
   if (m == kNone) {
-    // The renderer's default material: pbrt-v3 matte and pbrt-v4 diffuse, both 0.5.
+    // The renderer's default material: pbrt-v3 and LuxRender matte, pbrt-v4 diffuse, all 0.5.
     line(v4() ? "Material \"diffuse\"" : "Material \"matte\"");
   } else if (s_->materials[m].named()) {
     b_->append(size_t(indent_) * 4, ' ');
@@ -293,8 +339,11 @@ void Writer::shape(const Shape& sh) {
     line("ReverseOrientation");
     st_.reverse = sh.reverse_orientation;
   }
-  if (block) plugin("AreaLightSource", s_->area_lights[sh.area_light]);
-  plugin("Shape", sh);
+  if (block) {
+    set_light_group(s_->area_lights[sh.area_light].group);
+    plugin("AreaLightSource", s_->area_lights[sh.area_light]);
+  }
+  plugin(sh.portal && lux() ? "PortalShape" : "Shape", sh);
   if (block) {
     --indent_;
     line("AttributeEnd");
@@ -323,7 +372,10 @@ void Writer::entity(const EntityRef& e) {
       b_->append(size_t(indent_) * 4, ' ');
       *b_ += "Texture ";
       append_quoted((*b_), t.name);
-      *b_ += t.cls == Texture::Class::Float ? " \"float\" " : " \"spectrum\" ";
+      *b_ += t.cls == Texture::Class::Float     ? " \"float\" "
+             : t.cls == Texture::Class::Fresnel ? " \"fresnel\" "
+             : lux()                            ? " \"color\" "
+                                                : " \"spectrum\" ";
       append_quoted((*b_), t.type);
       params(t.params);
       *b_ += '\n';
@@ -339,6 +391,7 @@ void Writer::entity(const EntityRef& e) {
       const Light& l = s_->lights[e.index];
       set_transform(l.light_to_world);
       set_media(st_.inside, l.medium);
+      set_light_group(l.group);
       plugin("LightSource", l);
       break;
     }
@@ -377,6 +430,7 @@ void Writer::advance(const EntityRef& e) {
       st_.ctm = s_->lights[e.index].light_to_world;
       st_.have_ctm = true;
       st_.outside = s_->lights[e.index].medium;
+      if (lux()) st_.group = s_->lights[e.index].group;
       break;
     case EntityRef::Kind::Shape: {
       const Shape& sh = s_->shapes[e.index];
@@ -455,6 +509,15 @@ void Writer::media() {
     if (m.carried) continue;
     set_transform(m.medium_to_world);
     b_->append(size_t(indent_) * 4, ' ');
+    if (lux()) {  // MakeNamedVolume "name" "type" params
+      *b_ += "MakeNamedVolume ";
+      append_quoted((*b_), m.name);
+      *b_ += ' ';
+      append_quoted((*b_), m.type);
+      params(m.params);
+      *b_ += '\n';
+      continue;
+    }
     *b_ += "MakeNamedMedium ";
     append_quoted((*b_), m.name);
     *b_ += "\n";
@@ -487,7 +550,7 @@ void Writer::header() {
       param(p);
       *b_ += '\n';
     }
-  if (r.transform_times_given) {
+  if (r.transform_times_given && !lux()) {  // LuxRender gives the times in each MotionBegin
     *b_ += "TransformTimes ";
     append_as_float((*b_), r.shutter_open);
     *b_ += ' ';
@@ -504,7 +567,9 @@ void Writer::header() {
   if (r.film) plugin("Film", *r.film);
   if (r.filter) plugin("PixelFilter", *r.filter);
   if (r.sampler) plugin("Sampler", *r.sampler);
-  if (r.integrator) plugin("Integrator", *r.integrator);
+  if (r.integrator) plugin(lux() ? "SurfaceIntegrator" : "Integrator", *r.integrator);
+  if (lux() && r.volume_integrator) plugin("VolumeIntegrator", *r.volume_integrator);
+  if (lux() && r.renderer) plugin("Renderer", *r.renderer);
   if (r.accelerator) plugin("Accelerator", *r.accelerator);
   *b_ += "\nWorldBegin\n";
   // WorldBegin resets the transform, not the media.

@@ -1,6 +1,8 @@
-// The pbrt-v3 and pbrt-v4 backend: prints the IR as one pbrt file. It prints; it does not
-// decide (legalization passes have already put the scene in the target's vocabulary).
-// Only syntax differs by version here: bool spelling and the directives each accepts.
+// The pbrt-v3, pbrt-v4 and LuxRender 1.x backend: prints the IR as one pbrt (or .lxs) file.
+// It prints; it does not decide (legalization passes have already put the scene in the
+// target's vocabulary). Only syntax differs by target here: bool spelling, type names and
+// the directives each accepts (LuxRender: SurfaceIntegrator, MakeNamedVolume,
+// Exterior/Interior, LightGroup, PortalShape).
 #pragma once
 #include <functional>
 #include <memory>

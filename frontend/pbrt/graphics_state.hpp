@@ -24,6 +24,7 @@ struct GraphicsState {
   uint32_t area_light = kNone;
   bool reverse_orientation = false;
   std::string inside_medium, outside_medium;
+  std::string light_group;  // LuxRender's LightGroup
   std::array<ParamList, size_t(AttributeTarget::Count)> attribute_defaults;  // pbrt-v4 Attribute
 };
 

@@ -58,6 +58,17 @@ const std::array kTable{
     Row{Directive::ReverseOrientation, {"ReverseOrientation"}},
     Row{Directive::Include, {"Include", 0, false, 1, 1}},
     Row{Directive::Import, {"Import", 0, false, 1, 1}},
+    Row{Directive::LightGroup, {"LightGroup", 0, false, 1, 1}},
+    Row{Directive::MakeNamedVolume, {"MakeNamedVolume", 0, false, 2, 2, true}},
+    Row{Directive::Exterior, {"Exterior", 0, false, 1, 1}},
+    Row{Directive::Interior, {"Interior", 0, false, 1, 1}},
+    Row{Directive::MotionBegin, {"MotionBegin", 2, true}},
+    Row{Directive::MotionEnd, {"MotionEnd"}},
+    Row{Directive::MotionInstance, {"MotionInstance", 0, false, 1, 2}},
+    Row{Directive::PortalShape, {"PortalShape", 0, false, 1, 1, true}},
+    Row{Directive::PortalInstance, {"PortalInstance", 0, false, 1, 1}},
+    Row{Directive::SearchPath, {"SearchPath", 0, false, 1, 1}},
+    Row{Directive::Volume, {"Volume", 0, false, 1, 1, true}},
 };
 
 }  // namespace
@@ -79,7 +90,7 @@ std::optional<Directive> directive_from_keyword(std::string_view kw) {
 const DirectiveSpec& directive_spec(Directive d) {
   // Called for every token: an array indexed by the enum, built once.
   static const auto by_directive = [] {
-    std::array<DirectiveSpec, size_t(Directive::Import) + 1> a{};
+    std::array<DirectiveSpec, size_t(Directive::Volume) + 1> a{};
     a[size_t(Directive::None)] = DirectiveSpec{"<none>"};
     for (auto& r : kTable) a[size_t(r.d)] = r.spec;
     return a;

@@ -1,5 +1,5 @@
-// The directives of the PBRT family and the arguments each takes before its parameter
-// list. The grammar only knows the keywords; this table is what the frontend checks.
+// The directives of the PBRT family (and of LuxRender 1.x, which shares pbrt-v1's syntax)
+// and the arguments each takes before its parameter list. The grammar only knows the keywords; this table is what the frontend checks.
 #pragma once
 #include <cstdint>
 #include <optional>
@@ -25,6 +25,9 @@ enum class Directive : uint8_t {
   Texture, ReverseOrientation,
   // files
   Include, Import,
+  // LuxRender 1.x only (its grammar alone has these keywords)
+  LightGroup, MakeNamedVolume, Exterior, Interior, MotionBegin, MotionEnd, MotionInstance, PortalShape,
+  PortalInstance, SearchPath, Volume,
 };
 
 // What follows the keyword: `numbers` numbers (bracketed or not when `bracketed_ok`),

@@ -33,6 +33,14 @@ std::string unused_name(const std::string& name, Taken&& taken) {
 
 void Parser::apply_transform(const Mat4& m, bool concat) {
   GraphicsState& g = gs_.top();
+  if (motion_key_ >= 0) {  // LuxRender motion block: each transform is the next keyframe
+    if (motion_key_ > 1) {
+      diags_.error(Group::Invalid, directive_loc_, {}, "MotionBegin gives two times: a third transform has no time");
+      return;
+    }
+    g.active = uint8_t(1 << motion_key_);
+    ++motion_key_;
+  }
   if (g.active == 3 && !g.ctm.animated()) {  // the usual case: one product, not two
     g.ctm.set_static(concat ? Mat4(g.ctm.start * m) : m);
     return;
@@ -142,6 +150,9 @@ void Parser::execute() {
                        "pbrt uses the identity, and so do we");
         return;
       }
+      // LuxRender's LookAt is x-mirrored relative to pbrt's (LuxRays: right = dir x up;
+      // DESIGN.md §3): the IR keeps pbrt's frame.
+      if (lux()) m->row(0) *= -1;
       apply_transform(*m, true);
       return;
     }
@@ -208,13 +219,19 @@ void Parser::execute() {
     }
     case Directive::SurfaceIntegrator: {
       options_only(l);
-      diags_.warning(Group::Deprecated, l, "SurfaceIntegrator",
-                     "SurfaceIntegrator is pbrt-v2 syntax; read as Integrator");
+      if (!lux())
+        diags_.warning(Group::Deprecated, l, "SurfaceIntegrator",
+                       "SurfaceIntegrator is pbrt-v2 syntax; read as Integrator");
       scene_.render.integrator = take_plugin();
       return;
     }
     case Directive::VolumeIntegrator:
     case Directive::Renderer:
+      if (lux()) {
+        options_only(l);
+        (directive_ == Directive::Renderer ? scene_.render.renderer : scene_.render.volume_integrator) = take_plugin();
+        return;
+      }
       diags_.warning(Group::Unsupported, l, std::string(directive_spec(directive_).name),
                      fmt::format("{} is pbrt-v2 syntax with no pbrt-v3 or pbrt-v4 equivalent; dropped",
                                  directive_spec(directive_).name));
@@ -338,6 +355,7 @@ void Parser::execute() {
       apply_attribute_defaults(li.params, AttributeTarget::Light);
       li.light_to_world = g.ctm;
       li.medium = g.outside_medium;
+      li.group = g.light_group;
       scene_.lights.push_back(std::move(li));
       order(EntityRef::Kind::Light, scene_.lights.size() - 1);
       return;
@@ -347,6 +365,7 @@ void Parser::execute() {
       AreaLight a;
       static_cast<Plugin&>(a) = take_plugin();
       apply_attribute_defaults(a.params, AttributeTarget::Light);
+      a.group = g.light_group;
       scene_.area_lights.push_back(std::move(a));
       g.area_light = uint32_t(scene_.area_lights.size() - 1);
       return;
@@ -414,6 +433,8 @@ void Parser::execute() {
       else if (cls == "color" || cls == "rgb") {
         signs_.add(Dialect::PbrtV3, string_locs_[1], "texture class 'color'");
         t.cls = Texture::Class::Spectrum;
+      } else if (lux() && cls == "fresnel") {
+        t.cls = Texture::Class::Fresnel;
       } else {
         diags_.error(Group::Invalid, string_locs_[1], cls,
                      fmt::format("texture class \"{}\" is neither \"float\" nor \"spectrum\"", cls));
@@ -437,6 +458,60 @@ void Parser::execute() {
     case Directive::ReverseOrientation: g.reverse_orientation = !g.reverse_orientation; return;
     case Directive::Include:
     case Directive::Import: return;  // done when the file name arrived
+
+    // LuxRender
+    case Directive::LightGroup: g.light_group = strings_[0]; return;
+    case Directive::MakeNamedVolume: {
+      Medium m;
+      static_cast<Plugin&>(m) = take_plugin();
+      m.name = strings_[0];
+      m.type = strings_[1];
+      m.medium_to_world = g.ctm;
+      if (scene_.find_medium(m.name))
+        diags_.warning(Group::Redefinition, l, m.name, fmt::format("volume \"{}\" is defined again; the new one replaces it", m.name));
+      scene_.media.push_back(std::move(m));
+      order(EntityRef::Kind::Medium, scene_.media.size() - 1);
+      return;
+    }
+    case Directive::Exterior:
+    case Directive::Interior:
+      // LuxRender's "" (or an undefined name) is the world's default volume.
+      if (!strings_[0].empty() && !scene_.find_medium(strings_[0]))
+        diags_.error(Group::Invalid, string_locs_.empty() ? l : string_locs_[0], strings_[0],
+                     fmt::format("volume \"{}\" is not defined", strings_[0]));
+      (directive_ == Directive::Exterior ? g.outside_medium : g.inside_medium) = strings_[0];
+      return;
+    case Directive::MotionBegin:
+      // MotionBegin [t0 t1]: the next transforms are the keyframes at t0 and t1.
+      if (motion_key_ >= 0) diags_.error(Group::Syntax, l, {}, "MotionBegin inside MotionBegin");
+      scene_.render.shutter_open = n(0);
+      scene_.render.shutter_close = n(1);
+      scene_.render.transform_times_given = true;
+      scene_.render.transform_times_loc = l;
+      motion_key_ = 0;
+      g.active = 1;
+      return;
+    case Directive::MotionEnd:
+      if (motion_key_ < 0) diags_.error(Group::Syntax, l, {}, "MotionEnd without MotionBegin");
+      motion_key_ = -1;
+      g.active = 3;
+      return;
+    case Directive::PortalShape: {
+      world_only(l);
+      add_shape(take_plugin());
+      Shape& sh = current_object_ != kNone ? scene_.objects[current_object_].shapes.back() : scene_.shapes.back();
+      sh.portal = true;
+      return;
+    }
+    case Directive::MotionInstance:
+    case Directive::PortalInstance:
+    case Directive::Volume:
+      diags_.warning(Group::Unsupported, l, std::string(directive_spec(directive_).name),
+                     fmt::format("{} is not read yet: dropped", directive_spec(directive_).name));
+      return;
+    case Directive::SearchPath:
+      scene_.search_paths.insert(scene_.search_paths.begin(), strings_[0]);
+      return;
   }
 }
 

@@ -1,7 +1,9 @@
 // The PBRT frontend: walks the token stream of a pbrt-v3/v4 file (grammar/pbrt_grammar.hpp),
 // keeps pbrt's graphics state, follows Include/Import and lowers every directive into the IR
 // in the source dialect. The pbrt version is decided afterwards from what the file used
-// (pbrt_version.hpp), unless the caller forces it.
+// (pbrt_version.hpp), unless the caller forces it. LuxRender 1.x files (pbrt-v1's syntax with
+// directives of its own) go through the same state machine with their own grammar
+// (grammar/lux_grammar.hpp) when the caller asks for Dialect::Lux.
 #pragma once
 #include <optional>
 #include <string>
@@ -36,7 +38,7 @@ class WindowSink {
 };
 
 struct FrontendOptions {
-  std::optional<Dialect> force_dialect;  // --from pbrt-v3|pbrt-v4
+  std::optional<Dialect> force_dialect;  // --from pbrt-v3|pbrt-v4; Dialect::Lux reads LuxRender 1.x
   int max_include_depth = 64;
   uint64_t max_gzip_bytes = uint64_t(4) << 30;
   bool release_parsed_pages = true;  // let the OS drop parsed pages of big files

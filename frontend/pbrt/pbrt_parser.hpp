@@ -59,6 +59,7 @@ class Parser {
   enum class Phase : uint8_t { Idle, Positional, PositionalArray, ParamName, ParamValue, ParamArray, Done, Skip };
 
   SourceLoc loc(uint64_t off) const { return {file_, off}; }
+  bool lux() const { return opts_.force_dialect == Dialect::Lux; }
   void error(SourceLoc l, std::string msg) {
     diags_.error(Group::Syntax, l, {}, std::move(msg));
     phase_ = Phase::Skip;  // recover at the next directive
@@ -118,6 +119,7 @@ class Parser {
   SourceLoc world_begin_loc_, first_world_directive_;
   uint32_t current_object_ = kNone;
   std::unordered_map<std::string, AnimatedTransform> named_coordsys_;
+  int motion_key_ = -1;  // LuxRender: MotionBegin's keyframe being read (-1: outside MotionBegin/MotionEnd)
 
   // Streaming state.
   size_t window_values_ = 0;        // shape parameter values in the current window

@@ -9,6 +9,7 @@
 
 #include "frontend/pbrt/fast_numbers.hpp"
 #include "frontend/pbrt/pbrt_parser.hpp"
+#include "grammar/lux_grammar.hpp"
 #include "grammar/pbrt_grammar.hpp"
 #include "ir/number_format.hpp"
 
@@ -16,6 +17,7 @@ namespace scenec::pbrt {
 namespace fs = std::filesystem;
 namespace pg = tao::pegtl;
 namespace gr = scenec::grammar::pbrt;
+namespace lx = scenec::grammar::lux;
 
 namespace {
 
@@ -99,9 +101,28 @@ template <> struct Action<gr::stray_char> {
   template <class In> static void apply(const In& in, Ctx& c) { c.p.on_unknown_word(in.string_view(), offset_of(in, c)); }
 };
 
+// LuxRender's rules: the same events.
+template <> struct Action<lx::string> {
+  template <class In> static void apply(const In& in, Ctx& c) { c.p.on_string(in.string_view(), offset_of(in, c)); }
+};
+template <> struct Action<lx::keyword> {
+  template <class In> static void apply(const In& in, Ctx& c) { c.p.on_keyword(in.string_view(), offset_of(in, c)); }
+};
+template <> struct Action<lx::bare_bool> {
+  template <class In> static void apply(const In& in, Ctx& c) { c.p.on_bool(in.string_view()[0] == 't', offset_of(in, c)); }
+};
+template <> struct Action<lx::unknown_word> {
+  template <class In> static void apply(const In& in, Ctx& c) { c.p.on_unknown_word(in.string_view(), offset_of(in, c)); }
+};
+template <> struct Action<lx::stray_char> {
+  template <class In> static void apply(const In& in, Ctx& c) { c.p.on_unknown_word(in.string_view(), offset_of(in, c)); }
+};
+
 // The grammar's file rule with the bulk-array fast path tried first at every token.
 struct fast_token : pg::sor<fast_number_run<Ctx>, gr::token> {};
 struct fast_file : pg::seq<grammar::skip, pg::star<fast_token, grammar::skip>, pg::eof> {};
+struct fast_lux_token : pg::sor<fast_number_run<Ctx>, lx::token> {};
+struct fast_lux_file : pg::seq<grammar::skip, pg::star<fast_lux_token, grammar::skip>, pg::eof> {};
 
 // ---------------------------------------------------------------------------------------
 
@@ -151,11 +172,12 @@ void Parser::parse_file(uint32_t file) {
     text.remove_prefix(3);  // UTF-8 byte-order mark
   else if (text.size() >= 2 && ((uint8_t(text[0]) == 0xFF && uint8_t(text[1]) == 0xFE) ||
                                 (uint8_t(text[0]) == 0xFE && uint8_t(text[1]) == 0xFF)))
-    diags_.fatal(Group::Syntax, loc(0), "file is UTF-16 encoded; pbrt files must be UTF-8 or ASCII");
+    diags_.fatal(Group::Syntax, loc(0), fmt::format("file is UTF-16 encoded; {} files must be UTF-8 or ASCII", lux() ? "LuxRender" : "pbrt"));
   pg::memory_input<pg::tracking_mode::lazy, pg::eol::lf_crlf> in(text.data(), text.size(), entry.display_name);
   Ctx ctx{*this, entry.buffer->text().data()};
   try {
-    pg::parse<fast_file, Action, gr::control>(in, ctx);
+    if (lux()) pg::parse<fast_lux_file, Action, lx::control>(in, ctx);
+    else pg::parse<fast_file, Action, gr::control>(in, ctx);
   } catch (const pg::parse_error& e) {
     const auto& pos = e.positions().front();
     uint64_t off = uint64_t(pos.byte) + uint64_t(text.data() - entry.buffer->text().data());
@@ -184,6 +206,11 @@ void Parser::on_keyword(std::string_view kw, uint64_t off) {
   if (opts_.windows) maybe_hand_over_window();
   directive_ = *directive_from_keyword(kw);
   directive_loc_ = loc(off);
+  if (directive_ == Directive::MotionInstance) {  // "name" t0 t1 "transform": not read yet
+    diags_.warning(Group::Unsupported, directive_loc_, "MotionInstance", "MotionInstance is not read yet: dropped");
+    phase_ = Phase::Skip;
+    return;
+  }
   numbers_.clear();
   strings_.clear();
   string_locs_.clear();
@@ -223,6 +250,13 @@ void Parser::on_string(std::string_view quoted, uint64_t off) {
     for (size_t i = 0; i < body.size(); ++i) {
       char c = body[i];
       if (c != '\\') { value += c; continue; }
+      if (lux() && body[i + 1] >= '0' && body[i + 1] <= '7') {  // LuxRender: \ooo
+        int code = 0, digits = 0;
+        while (digits < 3 && i + 1 < body.size() && body[i + 1] >= '0' && body[i + 1] <= '7')
+          code = code * 8 + (body[++i] - '0'), ++digits;
+        value += char(code);
+        continue;
+      }
       switch (body[++i]) {
         case 'b': value += '\b'; break;
         case 'f': value += '\f'; break;
@@ -467,6 +501,13 @@ void Parser::add_value_string(std::string value, SourceLoc l) {
       diags_.error(Group::Invalid, l, p.name, fmt::format("bool parameter '{}' given \"{}\" (expected true or false)", p.name, value));
       return;
     default:
+      if (lux() && p.value_count() == 0 && (p.type == ParamType::Float || p.type == ParamType::Rgb)) {
+        // LuxRender: a name where a value goes refers to a texture ("color Kd" "wood").
+        p.type = ParamType::Texture;
+        p.spelled_type = {};
+        p.strings.push_back(std::move(value));
+        return;
+      }
       diags_.error(Group::Invalid, l, p.name,
                    fmt::format("{} parameter '{}' given the string \"{}\"", param_type_name(p.type), p.name, value));
   }

@@ -97,6 +97,7 @@ void collect_plugin_signs(const Scene& scene, VersionSigns& signs) {
 Dialect decide_dialect(const VersionSigns& signs, std::optional<Dialect> forced, DiagnosticEngine& diags) {
   const VersionSign* first[2] = {signs.v3.first ? &*signs.v3.first : nullptr, signs.v4.first ? &*signs.v4.first : nullptr};
   size_t count[2] = {signs.v3.count, signs.v4.count};
+  if (forced == Dialect::Lux) return Dialect::Lux;  // LuxRender has its own grammar: no pbrt version to tell
   if (forced) {
     int other = *forced == Dialect::PbrtV3 ? 1 : 0;
     if (first[other])
