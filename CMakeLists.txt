@@ -77,6 +77,7 @@ add_library(scenec_passes STATIC
   passes/mitsuba_plugins.cpp
   passes/check_mitsuba_params.cpp
   passes/sun_position.cpp
+  passes/lux_to_pbrt.cpp
   passes/pbrt_to_mitsuba.cpp
   passes/plan_mitsuba_meshes.cpp
   passes/check_asset_paths.cpp

@@ -11,6 +11,7 @@
 #include "passes/check_pbrt_params.hpp"
 #include "passes/legalize_pbrt.hpp"
 #include "passes/check_mitsuba_params.hpp"
+#include "passes/lux_to_pbrt.hpp"
 #include "passes/mitsuba_to_pbrt.hpp"
 #include "passes/mitsuba_plugins.hpp"
 #include "passes/mitsuba_version.hpp"
@@ -27,6 +28,13 @@ namespace fs = std::filesystem;
 void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, Dialect source, SourceManager& sm,
                            const fs::path& input, const fs::path& out_path) {
   const bool writing = !o.lint && !o.emit_ir;
+  // LuxRender to another format: first in pbrt-v3's vocabulary (LuxRender grew out of
+  // pbrt), then on as a pbrt-v3 scene.
+  if (source == Dialect::Lux && o.to && o.to != Format::Lux) {
+    pm.add("check-lux-params", check_and_drop_unread_params);
+    pm.add("lux-to-pbrt", lux_to_pbrt);
+    source = Dialect::PbrtV3;
+  }
   const Dialect target = o.to == Format::PbrtV3 ? Dialect::PbrtV3 : Dialect::PbrtV4;
   // A Mitsuba input: the properties its own renderer does not read, reported; when
   // converted to another version or format they are not converted (Mitsuba ignores them).

@@ -211,9 +211,9 @@ int run_pipeline(const Options& o) {
   const bool lux_in = *src == Format::Lux;
   const bool mitsuba_out = o.to && (*o.to == Format::Mitsuba || *o.to == Format::Mitsuba06 || *o.to == Format::Mitsuba3);
   const bool lux_out = o.to && *o.to == Format::Lux;
-  // LuxRender (issue #4, first part): read, and written back as LuxRender; converting it to
-  // or from the other formats is still to come.
-  if (lux_in != lux_out && o.to) {
+  // LuxRender (issue #4): read and converted to every format; converting the other formats
+  // to LuxRender is still to come.
+  if (lux_out && !lux_in) {
     std::cerr << fmt::format("scenec: error: converting {} to {} is not implemented yet (issue #4)\n", format_name(*src),
                              format_name(*o.to));
     return kExitUnsupported;

@@ -1,5 +1,8 @@
 #include "passes/check_pbrt_params.hpp"
 
+#include <string>
+#include <vector>
+
 #include <fmt/format.h>
 
 #include "passes/pbrt_schema.hpp"
@@ -7,7 +10,8 @@
 
 namespace scenec {
 
-void check_pbrt_params(PassContext& ctx) {
+namespace {
+void check(PassContext& ctx, bool drop) {
   const Dialect d = ctx.scene.dialect;
   for_each_plugin(ctx.scene, [&](PluginCategory cat, Plugin& p, const Material* shape_material) {
     const PluginSchema* schema = find_plugin_schema(d, cat, p.type);
@@ -27,9 +31,12 @@ void check_pbrt_params(PassContext& ctx) {
     const PluginSchema* extra = nullptr;
     if (cat == PluginCategory::Shape && d == Dialect::PbrtV3)
       extra = find_plugin_schema(d, PluginCategory::Material, shape_material ? shape_material->type : "matte");
+    std::vector<std::string> unread;
     for (auto& q : p.params.items()) {
       const SchemaParam* sp;
-      switch (schema_param_use(*schema, q, extra, &sp)) {
+      const ParamUse use = schema_param_use(*schema, q, extra, &sp);
+      if (use != ParamUse::Read) unread.push_back(q.name);
+      switch (use) {
         case ParamUse::Read: break;
         case ParamUse::UnknownName:
           ctx.diags.warning(Group::UnusedParameter, q.loc, q.name,
@@ -43,7 +50,13 @@ void check_pbrt_params(PassContext& ctx) {
           break;
       }
     }
+    if (drop)
+      for (const std::string& n : unread) p.params.erase(n);
   });
 }
+}  // namespace
+
+void check_pbrt_params(PassContext& ctx) { check(ctx, false); }
+void check_and_drop_unread_params(PassContext& ctx) { check(ctx, true); }
 
 }  // namespace scenec

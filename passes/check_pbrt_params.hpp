@@ -7,5 +7,8 @@
 namespace scenec {
 
 void check_pbrt_params(PassContext& ctx);
+// The same, for an input converted to another format: what its renderer does not read is
+// also removed, so that no conversion carries it (or reports it a second time).
+void check_and_drop_unread_params(PassContext& ctx);
 
 }  // namespace scenec

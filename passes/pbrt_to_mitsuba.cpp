@@ -1,6 +1,7 @@
 #include "passes/pbrt_to_mitsuba.hpp"
 
 #include <map>
+#include <set>
 
 #include "passes/photometry.hpp"
 
@@ -922,6 +923,8 @@ void Converter::run() {
       }
   };
   for (auto& m : s_.materials) fix_refs(m);
+  for (auto& a : s_.area_lights) fix_refs(a);
+  for (auto& l : s_.lights) fix_refs(l);
   const size_t n_materials = s_.materials.size();
   inner_of_.assign(n_materials, kNone);
   for (uint32_t i = 0; i < n_materials; ++i) material(i);
@@ -1028,10 +1031,51 @@ void prepare_meshes_for_mitsuba(PassContext& ctx) {
     for (auto& sh : od.shapes) one(sh);
 }
 
+// pbrt keeps materials, textures and media in separate namespaces; Mitsuba's ids are one.
+// A texture or medium named like a material (or a medium like a texture) is renamed, with
+// every reference to it.
+void unique_mitsuba_ids(Scene& s) {
+  std::set<std::string> taken;
+  for (const Material& m : s.materials) taken.insert(m.name);
+  auto fresh = [&](const std::string& name, const char* suffix) {
+    std::string n = name + suffix;
+    for (int i = 2; taken.count(n); ++i) n = fmt::format("{}{}{}", name, suffix, i);
+    return n;
+  };
+  std::map<std::string, std::string> textures;
+  for (Texture& t : s.textures) {
+    if (t.type.empty()) continue;
+    if (taken.count(t.name)) textures[t.name] = t.name = fresh(t.name, "_texture");
+    taken.insert(t.name);
+  }
+  std::map<std::string, std::string> media;
+  for (Medium& m : s.media) {
+    if (m.type.empty()) continue;
+    if (taken.count(m.name)) media[m.name] = m.name = fresh(m.name, "_medium");
+    taken.insert(m.name);
+  }
+  if (textures.empty() && media.empty()) return;
+  auto retexture = [&](Plugin& p) {
+    for (Param& q : p.params.items())
+      if (q.type == ParamType::Texture && !q.strings.empty())
+        if (auto it = textures.find(q.strings[0]); it != textures.end()) q.strings[0] = it->second;
+  };
+  auto remedium = [&](std::string& name) {
+    if (auto it = media.find(name); it != media.end()) name = it->second;
+  };
+  for_each_plugin(s, [&](PluginCategory, Plugin& p, const Material*) { retexture(p); });
+  for (Shape& sh : s.shapes) remedium(sh.inside_medium), remedium(sh.outside_medium);
+  for (ObjectDef& od : s.objects)
+    for (Shape& sh : od.shapes) remedium(sh.inside_medium), remedium(sh.outside_medium);
+  for (Light& l : s.lights) remedium(l.medium);
+  if (s.render.camera) remedium(s.render.camera->medium);
+}
+
 void pbrt_to_mitsuba(PassContext& ctx, bool from_pbrt_v3) {
   if (ctx.scene.dialect != Dialect::PbrtV4) return;
   Converter c(ctx.scene, ctx.diags, from_pbrt_v3);
   c.run();
+  unique_mitsuba_ids(ctx.scene);
 }
 
 }  // namespace scenec

@@ -55,8 +55,10 @@ WorldEnd
 check lux-to-lux 0 "$scenec" "$tmp/s.lxs" --to lux -o "$tmp/t.lxs"
 grep -q 'LightGroup "sun"' "$tmp/t.lxs" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: lux -> lux lost the light group"; }
 check lux-lint 0 "$scenec" --lint "$tmp/s.lxs" --to lux
-check lux-to-pbrt 4 "$scenec" "$tmp/s.lxs" --to pbrt-v4 -o "$tmp/t.pbrt"
-contains lux-to-pbrt "converting lux to pbrt-v4 is not implemented yet"
+check lux-to-pbrt 0 "$scenec" "$tmp/s.lxs" --to pbrt-v4 -o "$tmp/t.pbrt"
+contains lux-to-pbrt "the sun -> a distant light"
+grep -q 'LightSource "distant"' "$tmp/t.pbrt" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: lux -> pbrt-v4 lost the sun"; }
+check lux-to-mitsuba 0 "$scenec" "$tmp/s.lxs" --to mitsuba-3 -o "$tmp/t.xml"
 printf 'WorldBegin
 Shape "sphere" "float radius" [1] "string name" ["a\\q"]
 WorldEnd

@@ -506,7 +506,7 @@ void Writer::world_in_parallel() {
 
 void Writer::media() {
   for (auto& m : s_->media) {
-    if (m.carried) continue;
+    if (m.carried || m.type.empty()) continue;  // printed in an earlier window, or dropped by a pass
     set_transform(m.medium_to_world);
     b_->append(size_t(indent_) * 4, ' ');
     if (lux()) {  // MakeNamedVolume "name" "type" params

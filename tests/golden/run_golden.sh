@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Golden tests: each tests/golden/<case>/ holds input.pbrt or input.xml (Mitsuba) and, per
-# target T of pbrt-v3, pbrt-v4, mitsuba-0.6, mitsuba-3, expected.T.pbrt or expected.T.xml
+# Golden tests: each tests/golden/<case>/ holds input.pbrt, input.xml (Mitsuba) or input.lxs
+# (LuxRender, also written back as lux) and, per target T of pbrt-v3, pbrt-v4, mitsuba-0.6,
+# mitsuba-3, expected.T.pbrt, expected.T.xml or expected.T.lxs
 # (the output; PLY meshes written beside it are not compared) and expected.T.diag (the
 # diagnostics).
 # Run:     tests/golden/run_golden.sh build/scenec
@@ -18,9 +19,10 @@ for dir in "$here"/*/; do
   input=input.pbrt
   [ -f "$dir/input.xml" ] && input=input.xml
   targets="pbrt-v3 pbrt-v4 mitsuba-0.6 mitsuba-3"
+  if [ -f "$dir/input.lxs" ]; then input=input.lxs; targets="$targets lux"; fi
   for target in $targets; do
     ext=pbrt
-    case $target in mitsuba*) ext=xml ;; esac
+    case $target in mitsuba*) ext=xml ;; lux) ext=lxs ;; esac
     # Run from the case folder so that locations in diagnostics are relative and stable.
     (cd "$dir" && "$scenec" "$input" --to "$target" -o "$tmp/out.$ext" 2>"$tmp/diag"; echo "exit $?" >>"$tmp/diag")
     [ -f "$tmp/out.$ext" ] || : >"$tmp/out.$ext"

@@ -4,6 +4,18 @@
 
 #include <filesystem>
 
+#include <numbers>
+
+#include "backend/mitsuba/mitsuba_writer.hpp"
+#include "backend/output_sink.hpp"
+#include "frontend/mitsuba/mitsuba_lower.hpp"
+#include "frontend/mitsuba/xml_tree.hpp"
+#include "passes/check_pbrt_params.hpp"
+#include "passes/lux_to_pbrt.hpp"
+#include "passes/mitsuba_version.hpp"
+#include "passes/pbrt_pipeline.hpp"
+#include "passes/pbrt_to_mitsuba.hpp"
+#include "passes/plan_ply_meshes.hpp"
 #include "tests/support/test_support.hpp"
 
 using namespace scenec;
@@ -123,4 +135,135 @@ TEST_CASE("shared corpus: every LuxRender scene parses and is a fixed point of L
   MESSAGE("LuxRender corpus: " << scenes << " scenes, " << same << " read back to the same IR and print the same bytes");
   CHECK(scenes >= 20);
   CHECK(same == scenes);
+}
+
+namespace {
+std::unique_ptr<Parsed> lux_as_pbrt(const std::string& text) {
+  auto l = lux(text);
+  REQUIRE_MESSAGE(l->ok, l->diagnostics());
+  PassContext ctx{l->scene, l->diags};
+  lux_to_pbrt(ctx);
+  return l;
+}
+}  // namespace
+
+TEST_CASE("LuxRender -> pbrt: area light power and efficacy, power 0, point L as I, gain as scale") {
+  auto l = lux_as_pbrt(R"(WorldBegin
+AttributeBegin
+  AreaLightSource "area" "color L" [1 1 1]
+  Shape "sphere" "float radius" [2]
+AttributeEnd
+AttributeBegin
+  AreaLightSource "area" "color L" [0.5 0.5 0.5] "float power" [0] "float gain" [3]
+  Shape "sphere"
+AttributeEnd
+LightSource "point" "color L" [2 2 2] "float gain" [0.5]
+WorldEnd
+)");
+  const Scene& s = l->scene;
+  CHECK(s.dialect == Dialect::PbrtV3);
+  // Default 100 W at 17 lm/W over the sphere's 16 pi: scale = 1700 / (16 pi * pi * 1).
+  const AreaLight& a = s.area_lights[s.shapes[0].area_light];
+  CHECK(a.type == "diffuse");
+  CHECK(a.params.find("scale")->floats[0] == doctest::Approx(1700 / (16 * std::numbers::pi * std::numbers::pi)).epsilon(1e-5));
+  // power 0: L as given, times gain.
+  const AreaLight& b = s.area_lights[s.shapes[1].area_light];
+  CHECK(b.params.find("L")->floats[0] == 0.5f);
+  CHECK(b.params.find("scale")->floats[0] == 3);
+  const Light& p = s.lights[0];
+  CHECK(p.type == "point");
+  CHECK(p.params.find("I")->floats[0] == 2);
+  CHECK(p.params.find("scale")->floats[0] == 0.5f);
+}
+
+TEST_CASE("LuxRender -> pbrt: materials (matte's 0.9 default, roughness as alpha, mix weights, metals), the colored checker, the screen window") {
+  auto l = lux_as_pbrt(R"(Camera "perspective" "float fov" [30] "float screenwindow" [-1 1 -0.5 0.5]
+WorldBegin
+Texture "c" "float" "checkerboard" "float tex1" [0] "float tex2" [1] "float uscale" [4]
+Texture "colors" "color" "mix" "texture amount" "c" "color tex1" [1 0 0] "color tex2" [0 0 1]
+MakeNamedMaterial "a" "string type" ["matte"]
+MakeNamedMaterial "b" "string type" ["glossy"] "color Kd" "colors" "float uroughness" [0.2] "float vroughness" [0.2]
+MakeNamedMaterial "m" "string type" ["mix"] "string namedmaterial1" ["a"] "string namedmaterial2" ["b"] "float amount" [0.25]
+MakeNamedMaterial "g" "string type" ["metal"] "string name" ["gold"]
+WorldEnd
+)");
+  const Scene& s = l->scene;
+  CHECK(s.render.camera->params.find("screenwindow")->floats == std::vector<float>{-1, 1, -0.5f, 0.5f});
+  const Material& a = s.materials[s.find_material("a")];
+  CHECK(a.params.find("Kd")->floats == std::vector<float>{0.9f, 0.9f, 0.9f});
+  const Material& b = s.materials[s.find_material("b")];
+  CHECK(b.type == "substrate");
+  CHECK(b.params.get_float("uroughness") == doctest::Approx(0.2));
+  CHECK(b.params.get_bool("remaproughness") == false);
+  CHECK(b.params.find("Kd")->type == ParamType::Texture);
+  // LuxRender weighs namedmaterial2 by amount, pbrt-v3 namedmaterial1: swapped.
+  const Material& m = s.materials[s.find_material("m")];
+  CHECK(m.params.get_string("namedmaterial1") == "b");
+  CHECK(m.params.get_string("namedmaterial2") == "a");
+  CHECK(m.params.get_float("amount") == 0.25f);
+  const Material& g = s.materials[s.find_material("g")];
+  CHECK(g.type == "metal");
+  CHECK(g.params.find("eta")->floats[2] == doctest::Approx(1.508));
+  // The colored checker: LuxRender's float checkerboard driving a colour mix, as pbrt's.
+  const Texture& c = s.textures[s.find_texture("c")];
+  CHECK(c.type == "checkerboard");
+  CHECK(c.params.get_float("uscale") == 4);
+  CHECK(s.textures[s.find_texture("colors")].type == "mix");
+}
+
+TEST_CASE("shared corpus: every LuxRender scene converts to pbrt-v3, pbrt-v4, Mitsuba 0.6 and Mitsuba 3, and the output reads back") {
+  const std::string root = shared_corpus_dir();
+  if (root.empty()) {
+    MESSAGE("../shared/corpus is absent: skipped");
+    return;
+  }
+  size_t scenes = 0, outputs = 0;
+  for (auto& e : fs::recursive_directory_iterator(root)) {
+    if (e.path().extension() != ".lxs") continue;
+    ++scenes;
+    CAPTURE(e.path().string());
+    for (Dialect target : {Dialect::PbrtV3, Dialect::PbrtV4, Dialect::Mitsuba06, Dialect::Mitsuba3}) {
+      CAPTURE(dialect_name(target));
+      auto p = parse_pbrt_file(e.path().string(), Dialect::Lux);
+      REQUIRE(p->ok);
+      PassManager pm;
+      pm.add("check-lux-params", check_and_drop_unread_params);
+      pm.add("lux-to-pbrt", lux_to_pbrt);
+      const bool mitsuba = target == Dialect::Mitsuba06 || target == Dialect::Mitsuba3;
+      add_pbrt_conversion_passes(pm, Dialect::PbrtV3, mitsuba ? Dialect::PbrtV4 : target, !mitsuba);
+      if (mitsuba) {
+        pm.add("prepare", prepare_meshes_for_mitsuba);
+        pm.add("ply", [](PassContext& c) { plan_ply_meshes(c, {"meshes", 0}); });
+        pm.add("to-mitsuba", [](PassContext& c) { pbrt_to_mitsuba(c, true); });
+        pm.add("version", [target](PassContext& c) { convert_mitsuba_version(c, target); });
+      }
+      PassContext ctx{p->scene, p->diags};
+      PhaseTimer timer;
+      pm.run(ctx, timer);
+      REQUIRE(p->scene.dialect == target);
+      const fs::path beside = e.path().parent_path() / "converted";
+      bool ok;
+      std::string why;
+      if (mitsuba) {
+        OutputSink out;
+        MitsubaWriteOptions o;
+        o.target = target;
+        write_mitsuba(p->scene, out, o);
+        SourceManager sm;
+        DiagnosticEngine d;
+        Scene back;
+        auto x = mitsuba::load_xml_scene_text(out.str(), beside.string() + ".xml", sm, d);
+        ok = x && mitsuba::lower_scene(*x, back, d);
+        why = d.render_text(sm);
+      } else {
+        auto back = parse_pbrt(write_pbrt_string(p->scene, target), beside.string() + ".pbrt", target);
+        ok = back->ok;
+        why = back->diagnostics();
+      }
+      CHECK_MESSAGE(ok, why);
+      outputs += ok;
+    }
+  }
+  MESSAGE("LuxRender corpus: " << scenes << " scenes, " << outputs << " of " << 4 * scenes << " outputs read back");
+  CHECK(outputs == 4 * scenes);
 }
