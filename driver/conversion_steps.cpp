@@ -12,6 +12,7 @@
 #include "passes/legalize_pbrt.hpp"
 #include "passes/check_mitsuba_params.hpp"
 #include "passes/lux_to_pbrt.hpp"
+#include "passes/pbrt_to_lux.hpp"
 #include "passes/mitsuba_to_pbrt.hpp"
 #include "passes/mitsuba_plugins.hpp"
 #include "passes/mitsuba_version.hpp"
@@ -35,7 +36,9 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
     pm.add("lux-to-pbrt", lux_to_pbrt);
     source = Dialect::PbrtV3;
   }
-  const Dialect target = o.to == Format::PbrtV3 ? Dialect::PbrtV3 : Dialect::PbrtV4;
+  // pbrt and Mitsuba go to LuxRender through pbrt-v3 (LuxRender grew out of pbrt).
+  const bool to_lux = o.to == Format::Lux && source != Dialect::Lux;
+  const Dialect target = o.to == Format::PbrtV3 || to_lux ? Dialect::PbrtV3 : Dialect::PbrtV4;
   // A Mitsuba input: the properties its own renderer does not read, reported; when
   // converted to another version or format they are not converted (Mitsuba ignores them).
   if (mitsuba_in) {
@@ -95,6 +98,10 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
     add_pbrt_conversion_passes(pm, source, target);
   } else {
     pm.add("check-pbrt-params", check_pbrt_params);
+  }
+  if (to_lux) {
+    pm.add("pbrt-to-lux", pbrt_to_lux);
+    pm.add("check-lux-output", check_and_drop_unread_params);  // nothing LuxRender does not read is written
   }
   if (writing && !o.output.empty()) {
     pm.add("check-relative-asset-paths", [in = input.parent_path(), out = out_path.parent_path()](PassContext& c) {

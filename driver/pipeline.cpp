@@ -211,13 +211,7 @@ int run_pipeline(const Options& o) {
   const bool lux_in = *src == Format::Lux;
   const bool mitsuba_out = o.to && (*o.to == Format::Mitsuba || *o.to == Format::Mitsuba06 || *o.to == Format::Mitsuba3);
   const bool lux_out = o.to && *o.to == Format::Lux;
-  // LuxRender (issue #4): read and converted to every format; converting the other formats
-  // to LuxRender is still to come.
-  if (lux_out && !lux_in) {
-    std::cerr << fmt::format("scenec: error: converting {} to {} is not implemented yet (issue #4)\n", format_name(*src),
-                             format_name(*o.to));
-    return kExitUnsupported;
-  }
+  (void)lux_in;
   if (mitsuba_out && !mitsuba_in && o.output.empty() && !o.lint && !o.emit_ir) {
     std::cerr << "scenec: error: converting pbrt to Mitsuba needs -o: triangle meshes are written as PLY files next to it\n";
     return kExitUsage;
@@ -228,7 +222,7 @@ int run_pipeline(const Options& o) {
   std::error_code ec;
   const bool writes_one_file = o.to && !o.output.empty() && o.output != "-" && o.includes == "flatten" &&
                                !fs::equivalent(o.input, o.output, ec);  // that refusal is the whole-scene path's
-  const bool stream = is_pbrt(*src) && !mitsuba_out && !o.emit_ir && o.stream_window > 0 && (o.lint || writes_one_file);
+  const bool stream = is_pbrt(*src) && !mitsuba_out && !lux_out && !o.emit_ir && o.stream_window > 0 && (o.lint || writes_one_file);
   if (stream)
     if (auto code = Run(o, *src, true).go()) return *code;
   return *Run(o, *src, false).go();

@@ -7,6 +7,7 @@
 
 #include "passes/param_reader.hpp"
 #include "passes/plugin_edit.hpp"
+#include "passes/plugin_walk.hpp"
 
 namespace scenec {
 namespace {
@@ -727,6 +728,7 @@ void Converter::run() {
   colour_checkers(s_);
   for (Material& m : s_.materials) material(m);
   for (Medium& m : s_.media) medium(m);
+  forget_dropped_media(s_);
   for (Light& l : s_.lights) light(l);
   std::vector<bool> area_done(s_.area_lights.size(), false);
   auto shapes = [&](auto& v) {

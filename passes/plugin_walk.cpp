@@ -1,5 +1,7 @@
 #include "passes/plugin_walk.hpp"
 
+#include <algorithm>
+
 namespace scenec {
 
 void for_each_plugin(Scene& s, const PluginVisitor& visit) {
@@ -61,6 +63,26 @@ bool material_uses_textures(const Scene& s, uint32_t material, int depth) {
           return true;
   }
   return false;
+}
+
+}  // namespace scenec
+
+namespace scenec {
+
+void forget_dropped_media(Scene& s) {
+  std::vector<std::string> gone;
+  for (const Medium& m : s.media)
+    if (m.type.empty()) gone.push_back(m.name);
+  if (gone.empty()) return;
+  auto forget = [&](std::string& name) {
+    if (std::find(gone.begin(), gone.end(), name) != gone.end()) name.clear();
+  };
+  for (Shape& sh : s.shapes) forget(sh.inside_medium), forget(sh.outside_medium);
+  for (ObjectDef& od : s.objects)
+    for (Shape& sh : od.shapes) forget(sh.inside_medium), forget(sh.outside_medium);
+  for (Light& l : s.lights) forget(l.medium);
+  if (s.render.camera) forget(s.render.camera->medium);
+  std::erase_if(s.order, [&](const EntityRef& e) { return e.kind == EntityRef::Kind::Medium && s.media[e.index].type.empty(); });
 }
 
 }  // namespace scenec

@@ -18,6 +18,10 @@ void for_each_plugin(Scene& s, const PluginVisitor& visit);
 using TransformVisitor = std::function<void(const Plugin& holder, AnimatedTransform&)>;
 void for_each_transform(Scene& s, const TransformVisitor& visit);
 
+// A pass dropped some media (their type cleared): every reference to them (shapes' insides
+// and outsides, the camera, lights) becomes "no medium", and they leave the declaration order.
+void forget_dropped_media(Scene& s);
+
 // Whether a material, or one nested in it, reads a texture.
 bool material_uses_textures(const Scene& s, uint32_t material, int depth = 0);
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Golden tests: each tests/golden/<case>/ holds input.pbrt, input.xml (Mitsuba) or input.lxs
-# (LuxRender, also written back as lux) and, per target T of pbrt-v3, pbrt-v4, mitsuba-0.6,
-# mitsuba-3, expected.T.pbrt, expected.T.xml or expected.T.lxs
+# (LuxRender) and, per target T of pbrt-v3, pbrt-v4, mitsuba-0.6, mitsuba-3, lux,
+# expected.T.pbrt, expected.T.xml or expected.T.lxs
 # (the output; PLY meshes written beside it are not compared) and expected.T.diag (the
 # diagnostics).
 # Run:     tests/golden/run_golden.sh build/scenec
@@ -18,8 +18,8 @@ for dir in "$here"/*/; do
   case=$(basename "$dir")
   input=input.pbrt
   [ -f "$dir/input.xml" ] && input=input.xml
-  targets="pbrt-v3 pbrt-v4 mitsuba-0.6 mitsuba-3"
-  if [ -f "$dir/input.lxs" ]; then input=input.lxs; targets="$targets lux"; fi
+  targets="pbrt-v3 pbrt-v4 mitsuba-0.6 mitsuba-3 lux"
+  [ -f "$dir/input.lxs" ] && input=input.lxs
   for target in $targets; do
     ext=pbrt
     case $target in mitsuba*) ext=xml ;; lux) ext=lxs ;; esac

@@ -12,6 +12,7 @@
 #include "frontend/mitsuba/xml_tree.hpp"
 #include "passes/check_pbrt_params.hpp"
 #include "passes/lux_to_pbrt.hpp"
+#include "passes/pbrt_to_lux.hpp"
 #include "passes/mitsuba_version.hpp"
 #include "passes/pbrt_pipeline.hpp"
 #include "passes/pbrt_to_mitsuba.hpp"
@@ -266,4 +267,48 @@ TEST_CASE("shared corpus: every LuxRender scene converts to pbrt-v3, pbrt-v4, Mi
   }
   MESSAGE("LuxRender corpus: " << scenes << " scenes, " << outputs << " of " << 4 * scenes << " outputs read back");
   CHECK(outputs == 4 * scenes);
+}
+
+TEST_CASE("pbrt -> LuxRender: power 0 keeps L, I as L, scale as gain, the colour checker as a float one driving a mix, mix weights, defaults") {
+  auto p = parse_pbrt(R"(WorldBegin
+Texture "c" "spectrum" "checkerboard" "rgb tex1" [1 0 0] "rgb tex2" [0 0 1] "float uscale" [4]
+MakeNamedMaterial "a" "string type" "matte"
+MakeNamedMaterial "b" "string type" "glass" "float eta" 1.33
+MakeNamedMaterial "m" "string type" "mix" "string namedmaterial1" "a" "string namedmaterial2" "b" "rgb amount" [0.25 0.25 0.25]
+AttributeBegin
+  AreaLightSource "diffuse" "rgb L" [2 2 2] "rgb scale" [3 3 3]
+  Shape "sphere"
+AttributeEnd
+LightSource "point" "rgb I" [5 5 5] "rgb scale" [1 0.5 0.5]
+WorldEnd
+)", "p.pbrt", Dialect::PbrtV3);
+  REQUIRE(p->ok);
+  PassContext ctx{p->scene, p->diags};
+  pbrt_to_lux(ctx);
+  const Scene& s = p->scene;
+  CHECK(s.dialect == Dialect::Lux);
+  const AreaLight& a = s.area_lights[0];
+  CHECK(a.type == "area");
+  CHECK(a.params.get_float("power") == 0);  // else LuxRender renormalizes it to 1700 lm
+  CHECK(a.params.get_float("gain") == 3);
+  const Light& l = s.lights[0];
+  CHECK(l.params.find("L")->floats == std::vector<float>{5, 2.5f, 2.5f});  // a coloured scale goes into L
+  CHECK_FALSE(l.params.find("gain"));
+  CHECK(s.materials[s.find_material("a")].params.find("Kd")->floats[0] == 0.5f);  // pbrt's default written out
+  CHECK(s.materials[s.find_material("b")].params.get_float("index") == doctest::Approx(1.33));
+  const Material& m = s.materials[s.find_material("m")];
+  CHECK(m.params.get_string("namedmaterial1") == "b");  // LuxRender weighs namedmaterial2 by amount
+  CHECK(m.params.get_float("amount") == 0.25f);
+  const Texture& c = s.textures[s.find_texture("c")];
+  CHECK(c.type == "mix");
+  const Texture& checks = s.textures[s.find_texture("c_checks")];
+  CHECK(checks.cls == Texture::Class::Float);
+  CHECK(checks.params.get_float("uscale") == 4);
+  // Where the checker is 1 (pbrt's tex1 cells) the mix gives its tex2: pbrt's tex1 colour.
+  CHECK(c.params.find("tex2")->floats == std::vector<float>{1, 0, 0});
+  // Printed as LuxRender, the float checker comes before the mix that reads it.
+  const std::string text = write_pbrt_string(s, Dialect::Lux);
+  CHECK(text.find("c_checks") < text.find("\"mix\""));
+  auto back = lux(text);
+  CHECK_MESSAGE(back->ok, back->diagnostics());
 }

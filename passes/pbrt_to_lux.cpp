@@ -1,0 +1,500 @@
+#include "passes/pbrt_to_lux.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "passes/param_reader.hpp"
+#include "passes/plugin_edit.hpp"
+#include "passes/plugin_walk.hpp"
+
+namespace scenec {
+namespace {
+
+using In = ParamReader;
+
+void report_unused(const Plugin& p, DiagnosticEngine& d, std::string_view what) {
+  report_unused_params(p, d, what, "LuxRender");
+}
+
+std::optional<Param> same(const Param* q, std::string name) {
+  if (!q) return std::nullopt;
+  Param p = *q;
+  p.name = std::move(name);
+  p.spelled_type = {};
+  return p;
+}
+
+// pbrt-v3's scale is a spectrum, LuxRender's gain a float: a grey scale is the gain, a
+// coloured one goes into the colour it scales.
+struct Scale {
+  float gain = 1;
+  std::array<float, 3> tint{1, 1, 1};
+  bool coloured = false;
+};
+Scale scale_of(const Param* s) {
+  Scale r;
+  if (!s || s->floats.empty()) return r;
+  if (s->floats.size() >= 3 && !(s->floats[0] == s->floats[1] && s->floats[1] == s->floats[2])) {
+    r.coloured = true;
+    r.tint = {s->floats[0], s->floats[1], s->floats[2]};
+  } else {
+    r.gain = s->floats[0];
+  }
+  return r;
+}
+
+class Converter {
+ public:
+  Converter(Scene& s, DiagnosticEngine& d) : s_(s), d_(d) {}
+  void run();
+
+ private:
+  void options();
+  void texture(Texture& t);
+  void material(Material& m);
+  void medium(Medium& m);
+  void light(Light& l);
+  void area_light(AreaLight& a);
+  void shape(Shape& sh);
+  // A colour in `p` times the coloured part of a scale (a texture stays as it is).
+  Param tinted(Param p, const Scale& s) {
+    if (s.coloured && p.type == ParamType::Rgb && p.floats.size() == 3)
+      for (int i = 0; i < 3; ++i) p.floats[size_t(i)] *= s.tint[size_t(i)];
+    else if (s.coloured)
+      d_.warning(Group::Approximated, p.loc, "scale", "a coloured scale on a spectrum that is not RGB: its mean is the gain");
+    return p;
+  }
+
+  Scene& s_;
+  DiagnosticEngine& d_;
+  // Textures made for an entity (a float checker for a colour one, a fresnel colour for a
+  // metal), printed just before it.
+  struct Made {
+    Texture texture;
+    EntityRef before;
+  };
+  std::vector<Made> made_;
+  uint32_t current_ = 0;  // the index of the texture or material being converted
+};
+
+void Converter::options() {
+  RenderOptions& r = s_.render;
+  // pbrt-v3's defaults where LuxRender's differ: 640 x 480, a 0.5 box filter, halton at 16.
+  if (!r.film) {
+    r.film = Plugin{"image", {}, {}};
+    r.film->params.add(ParamList::make_int("xresolution", {640}));
+    r.film->params.add(ParamList::make_int("yresolution", {480}));
+  }
+  if (!r.filter) {
+    r.filter = Plugin{"box", {}, {}};
+    r.filter->params.add(ParamList::make_float("xwidth", {0.5f}));
+    r.filter->params.add(ParamList::make_float("ywidth", {0.5f}));
+  }
+  if (!r.sampler) r.sampler = Plugin{"halton", {}, {}};
+  if (r.film) {
+    Plugin& f = *r.film;
+    In in{f.params};
+    ParamList out;
+    for (const char* n : {"xresolution", "yresolution", "cropwindow"})
+      if (const Param* q = in.get({n})) out.add(*q);
+    // LuxRender adds the extension; the linear image as OpenEXR, as pbrt writes it.
+    std::string name = in.str({"filename"}).value_or("pbrt.exr");
+    if (size_t dot = name.rfind('.'); dot != std::string::npos) name.resize(dot);
+    out.add(ParamList::make_string("filename", {name}, f.loc));
+    out.add(ParamList::make_bool("write_exr", true, f.loc));
+    if (auto sc = in.num({"scale"}); sc && *sc != 1)
+      d_.warning(Group::Unsupported, f.loc, "scale", "the film's scale has no LuxRender form (its tonemapping is its own): dropped");
+    in.consume({"scale", "maxsampleluminance", "diagonal"});
+    report_unused(f, d_, "film");
+    f.type = "fleximage";
+    f.params = std::move(out);
+  }
+  if (r.filter) {
+    In in{r.filter->params};
+    in.consume({"xwidth", "ywidth", "alpha", "B", "C", "tau"});  // pbrt-v1's filters, as LuxRender's
+    report_unused(*r.filter, d_, "filter");
+  }
+  if (r.sampler) {
+    Plugin& p = *r.sampler;
+    In in{p.params};
+    const int spp = int(in.num({"pixelsamples"}).value_or(16));
+    if (p.type != "lowdiscrepancy" && p.type != "random") {
+      d_.warning(Group::Approximated, p.loc, p.type,
+                 fmt::format("sampler \"{}\" -> lowdiscrepancy: the same image, other noise", p.type));
+      p.type = "lowdiscrepancy";
+    }
+    in.consume({"dimensions", "jitter", "xsamples", "ysamples"});
+    report_unused(p, d_, "sampler");
+    p.params = ParamList();
+    p.params.add(ParamList::make_int("pixelsamples", {spp}, p.loc));
+  }
+  if (!r.integrator) r.integrator = Plugin{"path", {}, {}};  // pbrt-v3's default
+  {
+    Plugin& p = *r.integrator;
+    In in{p.params};
+    ParamList out;
+    std::string t = p.type;
+    const int depth = int(in.num({"maxdepth"}).value_or(5));
+    in.consume({"lightsamplestrategy", "rrthreshold", "pixelbounds"});
+    if (t == "path" || t == "volpath") {
+      out.add(ParamList::make_int("maxdepth", {depth}, p.loc));
+      t = "path";
+    } else if (t == "bdpt") {
+      out.add(ParamList::make_int("eyedepth", {depth}, p.loc));
+      out.add(ParamList::make_int("lightdepth", {depth}, p.loc));
+      in.consume({"visualizestrategies", "visualizeweights"});
+      t = "bidirectional";
+    } else if (t == "directlighting") {
+      out.add(ParamList::make_int("maxdepth", {depth}, p.loc));
+      in.consume({"strategy"});
+    } else {
+      d_.warning(Group::Approximated, p.loc, t, fmt::format("integrator \"{}\" -> path: the same image, other noise", t));
+      for (const Param& q : p.params.items()) p.params.find(q.name);
+      out.add(ParamList::make_int("maxdepth", {depth}, p.loc));
+      t = "path";
+    }
+    report_unused(p, d_, "integrator");
+    p.type = t;
+    p.params = std::move(out);
+  }
+  // Media need LuxRender's volume integrator (pbrt-v3's volpath, or path in pbrt-v4, sees them).
+  if (!s_.media.empty()) r.volume_integrator = Plugin{"multi", {}, {}};
+  if (r.accelerator) {
+    const std::string a = r.accelerator->type;
+    r.accelerator = Plugin{a == "kdtree" ? "kdtree" : "qbvh", {}, r.accelerator->loc};
+  }
+}
+
+void Converter::texture(Texture& t) {
+  In in{t.params};
+  in.consume({"mapping", "uscale", "vscale", "udelta", "vdelta", "v1", "v2"});
+  if (t.type == "imagemap") {
+    // pbrt-v3 decodes 8-bit images with the sRGB curve unless "gamma" is false: LuxRender's 2.2.
+    const bool srgb = in.flag({"gamma"}).value_or(true);
+    t.params.erase("gamma");
+    t.params.add(ParamList::make_float("gamma", {srgb ? 2.2f : 1.f}, t.loc));
+    t.params.find("gamma");  // written here: not an unused one
+    if (auto sc = in.num({"scale"})) {
+      t.params.erase("scale");
+      t.params.add(ParamList::make_float("gain", {float(*sc)}, t.loc));
+      t.params.find("gain");
+    }
+    if (auto tri = in.flag({"trilinear"})) {
+      t.params.erase("trilinear");
+      t.params.add(ParamList::make_string("filtertype", {*tri ? "mipmap_trilinear" : "mipmap_ewa"}, t.loc));
+      t.params.find("filtertype");
+    }
+    if (in.flag({"invert"}).value_or(false)) d_.warning(Group::Unsupported, t.loc, "invert", "imagemap \"invert\": dropped");
+    in.consume({"filename", "wrap", "maxanisotropy", "invert"});
+    std::erase_if(t.params.items(), [](const Param& q) { return q.name == "invert"; });
+  } else if (t.type == "checkerboard" && t.cls == Texture::Class::Spectrum) {
+    // LuxRender's checkerboard is float only: a float checker (1 in tex1's cells, 0 in
+    // tex2's) driving a colour mix from tex2 to tex1 (DESIGN.md §3).
+    Texture c;
+    c.type = "checkerboard";
+    c.cls = Texture::Class::Float;
+    c.name = t.name + "_checks";
+    c.loc = t.loc;
+    c.object_to_world = t.object_to_world;
+    c.params.add(ParamList::make_float("tex1", {1}, t.loc));
+    c.params.add(ParamList::make_float("tex2", {0}, t.loc));
+    for (const Param& q : t.params.items())
+      if (q.name != "tex1" && q.name != "tex2") c.params.add(q);
+    ParamList mix;
+    mix.add(ParamList::make_texture("amount", c.name, t.loc));
+    mix.add(same(in.get({"tex2"}), "tex1").value_or(ParamList::make_typed(ParamType::Rgb, "tex1", {0, 0, 0}, t.loc)));
+    mix.add(same(in.get({"tex1"}), "tex2").value_or(ParamList::make_typed(ParamType::Rgb, "tex2", {1, 1, 1}, t.loc)));
+    in.consume({"dimension", "aamode"});
+    report_unused(t, d_, "texture");
+    made_.push_back({std::move(c), {EntityRef::Kind::Texture, current_}});
+    t.type = "mix";
+    t.params = std::move(mix);
+    return;
+  } else if (t.type == "checkerboard" || t.type == "constant" || t.type == "scale" || t.type == "mix" || t.type == "bilerp" ||
+             t.type == "dots" || t.type == "fbm" || t.type == "wrinkled" || t.type == "windy" || t.type == "marble" ||
+             t.type == "uv") {
+    for (const Param& q : t.params.items()) t.params.find(q.name);  // pbrt-v1's textures, the same in LuxRender
+    return;
+  } else {
+    d_.warning(Group::Unsupported, t.loc, t.type, fmt::format("texture \"{}\" has no LuxRender equivalent: the constant 0.5", t.type));
+    t.type = "constant";
+    t.params = ParamList();
+    t.params.add(t.cls == Texture::Class::Float ? ParamList::make_float("value", {0.5f}, t.loc)
+                                                : ParamList::make_typed(ParamType::Rgb, "value", {0.5f, 0.5f, 0.5f}, t.loc));
+    return;
+  }
+  report_unused(t, d_, "texture");
+}
+
+// pbrt-v3's roughness as the GGX alpha LuxRender's roughness is (lux_to_pbrt.cpp): remapped
+// by pbrt-v3's RoughnessToAlpha unless remaproughness is false.
+double alpha(double r, bool remap) {
+  if (!remap) return r;
+  const double x = std::log(std::max(r, 1e-3));
+  return 1.62142 + 0.819955 * x + 0.1734 * x * x + 0.0171201 * x * x * x + 0.000640711 * x * x * x * x;
+}
+
+void Converter::material(Material& m) {
+  In in{m.params};
+  ParamList out;
+  std::string t = m.type;
+  if (auto b = same(in.get({"bumpmap"}), "bumpmap")) out.add(*b);
+  const bool remap = in.flag({"remaproughness"}).value_or(true);
+  in.consume({"remaproughness"});
+  // Roughness as LuxRender's u/v roughness; `def` is pbrt-v3's default for the material.
+  auto roughness = [&](double def) {
+    const Param* u = in.get({"uroughness"});
+    const Param* v = in.get({"vroughness"});
+    const Param* r = in.get({"roughness"});
+    for (auto [q, name] : {std::pair{u ? u : r, "uroughness"}, std::pair{v ? v : r, "vroughness"}}) {
+      if (q && q->type == ParamType::Texture) {
+        d_.warning(Group::Approximated, q->loc, q->name, "a textured roughness is passed as it is (LuxRender's is the alpha itself)");
+        out.add(*same(q, name));
+        continue;
+      }
+      const double value = q && !q->floats.empty() ? q->floats[0] : def;
+      out.add(ParamList::make_float(name, {float(alpha(value, remap))}, m.loc));
+    }
+  };
+  auto keep = [&](const char* from, const char* to, std::initializer_list<float> def) {
+    if (auto q = same(in.get({from}), to)) out.add(*q);
+    else if (def.size() == 1) out.add(ParamList::make_float(to, def, m.loc));
+    else out.add(ParamList::make_typed(ParamType::Rgb, to, def, m.loc));
+  };
+  if (t == "matte" || t == "") {
+    keep("Kd", "Kd", {0.5f, 0.5f, 0.5f});  // pbrt-v3's default, LuxRender's is 0.9
+    if (auto q = same(in.get({"sigma"}), "sigma")) out.add(*q);
+    t = "matte";
+  } else if (t == "plastic" || t == "substrate" || t == "uber") {
+    keep("Kd", "Kd", {0.25f, 0.25f, 0.25f});
+    keep("Ks", "Ks", {0.25f, 0.25f, 0.25f});
+    roughness(t == "substrate" ? 0.1 : 0.1);
+    if (t == "uber") in.consume({"Kr", "Kt", "index", "opacity"});
+    d_.warning(Group::Approximated, m.loc, t,
+               fmt::format("{} -> glossy: a microfacet coat over a diffuse base (LuxRender's Schlick coating)", t));
+    t = "glossy";
+  } else if (t == "glass") {
+    keep("Kr", "Kr", {1, 1, 1});
+    keep("Kt", "Kt", {1, 1, 1});
+    // pbrt-v3 reads eta (or its old name index): LuxRender's index.
+    if (auto q = same(in.get({"eta", "index"}), "index")) out.add(*q);
+    else out.add(ParamList::make_float("index", {1.5f}, m.loc));
+    in.consume({"eta", "index"});
+    if (in.get({"uroughness"}) || in.get({"vroughness"}) || in.get({"roughness"})) {
+      roughness(0);
+      t = "roughglass";
+    }
+  } else if (t == "metal") {
+    // LuxRender's metals are presets or n/k files; given eta and k, metal2 with a fresnel
+    // colour of the same normal-incidence reflectance is the nearest.
+    const Param* e = in.get({"eta"});
+    const Param* k = in.get({"k"});
+    roughness(0.01);
+    const bool rgb = e && k && e->type == ParamType::Rgb && k->type == ParamType::Rgb && e->floats.size() == 3 && k->floats.size() == 3;
+    if (!e && !k) {
+      out.add(ParamList::make_string("name", {"copper"}, m.loc));  // pbrt-v3's default metal, LuxRender's copper preset
+    } else if (rgb) {
+      // metal2 with a fresnel colour: the normal-incidence reflectance of each channel's
+      // eta and k, ((n - 1)^2 + k^2) / ((n + 1)^2 + k^2); the angular falloff is LuxRender's.
+      std::vector<float> r0(3);
+      for (size_t i = 0; i < 3; ++i) {
+        const double n = e->floats[i], kk = k->floats[i];
+        r0[i] = float(((n - 1) * (n - 1) + kk * kk) / ((n + 1) * (n + 1) + kk * kk));
+      }
+      Texture f;
+      f.type = "fresnelcolor";
+      f.cls = Texture::Class::Fresnel;
+      f.name = m.name.empty() ? fmt::format("metal_{}_fresnel", current_) : m.name + "_fresnel";
+      f.loc = m.loc;
+      f.params.add(ParamList::make_typed(ParamType::Rgb, "Kr", r0, m.loc));
+      out.add(ParamList::make_texture("fresnel", f.name, m.loc));
+      made_.push_back({std::move(f), {EntityRef::Kind::Material, current_}});
+      d_.warning(Group::Approximated, m.loc, "eta", "metal eta/k -> metal2 with a fresnel colour of the same reflectance at normal incidence");
+      t = "metal2";
+    } else {
+      d_.warning(Group::Approximated, m.loc, "eta", "metal with spectral eta/k -> LuxRender's copper preset");
+      out.add(ParamList::make_string("name", {"copper"}, m.loc));
+    }
+  } else if (t == "mirror") {
+    keep("Kr", "Kr", {0.9f, 0.9f, 0.9f});
+  } else if (t == "mix") {
+    // pbrt-v3 weighs namedmaterial1 by amount, LuxRender namedmaterial2.
+    if (auto a = in.str({"namedmaterial1"})) out.add(ParamList::make_string("namedmaterial2", {*a}, m.loc));
+    if (auto b = in.str({"namedmaterial2"})) out.add(ParamList::make_string("namedmaterial1", {*b}, m.loc));
+    const Param* a = in.get({"amount"});
+    if (a && a->type == ParamType::Rgb && a->floats.size() == 3) {
+      if (a->floats[0] != a->floats[1] || a->floats[1] != a->floats[2])
+        d_.warning(Group::Approximated, a->loc, "amount", "a coloured mix amount -> its mean (LuxRender's is a float)");
+      out.add(ParamList::make_float("amount", {(a->floats[0] + a->floats[1] + a->floats[2]) / 3}, a->loc));
+    } else {
+      keep("amount", "amount", {0.5f});
+    }
+  } else if (t == "translucent") {
+    keep("Kd", "Kr", {0.25f, 0.25f, 0.25f});
+    keep("transmit", "Kt", {0.5f, 0.5f, 0.5f});
+    in.consume({"reflect", "Ks", "roughness"});
+    d_.warning(Group::Approximated, m.loc, t, "translucent -> mattetranslucent (the glossy part is dropped)");
+    t = "mattetranslucent";
+  } else if (t == "none" || t == "interface") {
+    t = "null";
+  } else {
+    d_.warning(Group::Unsupported, m.loc, t, fmt::format("material \"{}\" has no LuxRender equivalent yet: matte 0.5", t));
+    for (const Param& q : m.params.items()) m.params.find(q.name);
+    out = ParamList();
+    out.add(ParamList::make_typed(ParamType::Rgb, "Kd", {0.5f, 0.5f, 0.5f}, m.loc));
+    t = "matte";
+  }
+  report_unused(m, d_, "material");
+  m.type = t;
+  m.params = std::move(out);
+}
+
+void Converter::medium(Medium& m) {
+  In in{m.params};
+  if (m.type != "homogeneous") {
+    d_.warning(Group::Unsupported, m.loc, m.type, fmt::format("medium \"{}\" has no LuxRender volume yet: dropped", m.type));
+    m.type.clear();
+    return;
+  }
+  const float k = float(in.num({"scale"}).value_or(1));
+  ParamList out;
+  for (auto [name, def] : {std::pair{"sigma_a", 0.0011f}, std::pair{"sigma_s", 2.55f}}) {
+    Param q = same(in.get({name}), name).value_or(ParamList::make_typed(ParamType::Rgb, name, {def, def, def}, m.loc));
+    for (float& v : q.floats) v *= k;  // pbrt-v3's scale folded in
+    out.add(std::move(q));
+  }
+  const float g = float(in.num({"g"}).value_or(0));
+  out.add(ParamList::make_typed(ParamType::Rgb, "g", {g, g, g}, m.loc));
+  in.consume({"preset"});
+  report_unused(m, d_, "medium");
+  m.params = std::move(out);
+}
+
+void Converter::light(Light& l) {
+  In in{l.params};
+  ParamList out;
+  std::string t = l.type;
+  const Scale sc = scale_of(in.get({"scale"}));
+  auto colour = [&](const char* from, std::initializer_list<float> def) {
+    Param p = same(in.get({from}), "L").value_or(ParamList::make_typed(ParamType::Rgb, "L", def, l.loc));
+    out.add(tinted(std::move(p), sc));
+  };
+  if (t == "point") {
+    colour("I", {1, 1, 1});  // pbrt's I is LuxRender's point L
+    if (auto f = same(in.get({"from"}), "from")) out.add(*f);
+  } else if (t == "spot") {
+    colour("I", {1, 1, 1});
+    for (const char* n : {"from", "to"})
+      if (auto q = same(in.get({n}), n)) out.add(*q);
+    out.add(ParamList::make_float("coneangle", {float(in.num({"coneangle"}).value_or(30))}, l.loc));
+    out.add(ParamList::make_float("conedeltaangle", {float(in.num({"conedelta"}).value_or(5))}, l.loc));
+  } else if (t == "distant") {
+    colour("L", {1, 1, 1});
+    for (const char* n : {"from", "to"})
+      if (auto q = same(in.get({n}), n)) out.add(*q);
+  } else if (t == "infinite") {
+    colour("L", {1, 1, 1});
+    if (auto m = same(in.get({"mapname"}), "mapname")) out.add(*m);
+    in.consume({"samples"});
+  } else if (t == "goniometric" || t == "projection") {
+    colour("I", {1, 1, 1});
+    for (const char* n : {"mapname", "fov"})
+      if (auto q = same(in.get({n}), n)) out.add(*q);
+  } else {
+    d_.warning(Group::Unsupported, l.loc, t, fmt::format("light \"{}\" has no LuxRender equivalent: dropped", t));
+    l.type.clear();
+    return;
+  }
+  in.consume({"scale"});
+  if (sc.gain != 1) out.add(ParamList::make_float("gain", {sc.gain}, l.loc));
+  report_unused(l, d_, "light");
+  l.type = t;
+  l.params = std::move(out);
+}
+
+void Converter::area_light(AreaLight& a) {
+  In in{a.params};
+  ParamList out;
+  const Scale sc = scale_of(in.get({"scale"}));
+  out.add(tinted(same(in.get({"L"}), "L").value_or(ParamList::make_typed(ParamType::Rgb, "L", {1, 1, 1}, a.loc)), sc));
+  if (sc.gain != 1) out.add(ParamList::make_float("gain", {sc.gain}, a.loc));
+  // Without it LuxRender renormalizes every area light to 100 W x 17 lm/W (DESIGN.md §3).
+  out.add(ParamList::make_float("power", {0}, a.loc));
+  if (in.flag({"twosided"}).value_or(false))
+    d_.warning(Group::Unsupported, a.loc, "twosided", "a two-sided area light: LuxRender's emit on the front side only");
+  in.consume({"scale", "twosided", "samples", "nsamples"});
+  report_unused(a, d_, "area light");
+  a.type = "area";
+  a.params = std::move(out);
+}
+
+void Converter::shape(Shape& sh) {
+  In in{sh.params};
+  if (sh.type == "trianglemesh") {
+    // LuxRender reads triindices (indices is its old name) and uv.
+    if (Param* i = sh.params.find("indices")) i->name = "triindices";
+    // LuxRender reads uv as a plain float array.
+    if (Param* uv = sh.params.find("uv"); uv && uv->type == ParamType::Point2) uv->type = ParamType::Float;
+    in.consume({"triindices", "P", "N", "uv", "S", "alpha", "shadowalpha"});
+    if (sh.params.find("S")) sh.params.erase("S");
+    if (sh.params.find("alpha") || sh.params.find("shadowalpha")) {
+      d_.warning(Group::Unsupported, sh.loc, "alpha", "alpha cut-outs have no LuxRender mesh form here: dropped");
+      sh.params.erase("alpha");
+      sh.params.erase("shadowalpha");
+    }
+    sh.type = "mesh";
+  } else if (sh.type == "plymesh") {
+    in.consume({"filename"});
+    if (sh.params.find("alpha") || sh.params.find("displacement"))
+      d_.warning(Group::Unsupported, sh.loc, "alpha", "alpha and displacement on a PLY mesh are not converted: dropped");
+    sh.params.erase("alpha");
+    sh.params.erase("displacement");
+    in.consume({"alpha", "displacement", "edgelength"});
+  } else if (sh.type == "sphere" || sh.type == "disk" || sh.type == "cylinder" || sh.type == "cone" || sh.type == "paraboloid" ||
+             sh.type == "hyperboloid" || sh.type == "loopsubdiv" || sh.type == "nurbs" || sh.type == "heightfield") {
+    for (const Param& q : sh.params.items()) sh.params.find(q.name);
+  } else {
+    d_.warning(Group::Unsupported, sh.loc, sh.type, fmt::format("shape \"{}\" has no LuxRender equivalent: dropped", sh.type));
+    sh.type.clear();
+    return;
+  }
+  report_unused(sh, d_, "shape");
+}
+
+void Converter::run() {
+  options();
+  for (current_ = 0; current_ < s_.textures.size(); ++current_) texture(s_.textures[current_]);
+  for (current_ = 0; current_ < s_.materials.size(); ++current_) material(s_.materials[current_]);
+  for (Medium& m : s_.media) medium(m);
+  forget_dropped_media(s_);
+  for (Light& l : s_.lights) light(l);
+  for (AreaLight& a : s_.area_lights) area_light(a);
+  for (Shape& sh : s_.shapes) shape(sh);
+  for (ObjectDef& od : s_.objects)
+    for (Shape& sh : od.shapes) shape(sh);
+  s_.drop_untyped_shapes();
+  for (Made& m : made_) {
+    s_.textures.push_back(std::move(m.texture));
+    const uint32_t ti = uint32_t(s_.textures.size() - 1);
+    auto it = std::find_if(s_.order.begin(), s_.order.end(),
+                           [&](const EntityRef& e) { return e.kind == m.before.kind && e.index == m.before.index; });
+    s_.order.insert(it, {EntityRef::Kind::Texture, ti});
+  }
+  std::erase_if(s_.order, [&](const EntityRef& e) {
+    return (e.kind == EntityRef::Kind::Light && s_.lights[e.index].type.empty()) ||
+           (e.kind == EntityRef::Kind::Medium && s_.media[e.index].type.empty());
+  });
+  s_.dialect = Dialect::Lux;
+}
+
+}  // namespace
+
+void pbrt_to_lux(PassContext& ctx) {
+  if (ctx.scene.dialect != Dialect::PbrtV3) return;
+  Converter(ctx.scene, ctx.diags).run();
+}
+
+}  // namespace scenec
