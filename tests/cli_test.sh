@@ -40,8 +40,9 @@ check bad-flag 2 "$scenec" "$scene" --to pbrt-v4 -Wbogus
 contains bad-flag "unknown warning group 'bogus'"
 check missing 3 "$scenec" "$tmp/none.pbrt" --to pbrt-v4
 contains missing "cannot read"
-check not-yet 4 "$scenec" "$scene" --to lux -o "$tmp/x.lxs"
-contains not-yet "converting pbrt to lux is not implemented yet (issue #4)"
+check pbrt-to-lux 0 "$scenec" "$scene" --to lux -o "$tmp/x.lxs"
+grep -q '"float power" \[ 0 \]' "$tmp/x.lxs" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: pbrt -> lux area light without power 0"; }
+check unknown-format 2 "$scenec" "$scene" --to povray -o "$tmp/x.pov"
 # LuxRender: read and written back (conversions to and from it are still to come).
 printf 'LookAt 0 -5 1  0 0 1  0 0 1
 Camera "perspective" "float fov" [40]

@@ -205,11 +205,19 @@ WorldEnd
   const Material& g = s.materials[s.find_material("g")];
   CHECK(g.type == "metal");
   CHECK(g.params.find("eta")->floats[2] == doctest::Approx(1.508));
-  // The colored checker: LuxRender's float checkerboard driving a colour mix, as pbrt's.
+  // The colored checker: LuxRender's float checkerboard driving a colour mix becomes pbrt's
+  // colour checkerboard, each cell the mix at the float checker's value there.
   const Texture& c = s.textures[s.find_texture("c")];
   CHECK(c.type == "checkerboard");
   CHECK(c.params.get_float("uscale") == 4);
-  CHECK(s.textures[s.find_texture("colors")].type == "mix");
+  const Texture& colors = s.textures[s.find_texture("colors")];
+  CHECK(colors.type == "checkerboard");
+  CHECK(colors.cls == Texture::Class::Spectrum);
+  // The float checker is 0 in its tex1 cells, where the mix gives its tex1 colour (red), and 1
+  // in its tex2 cells, where the mix gives tex2 (blue).
+  CHECK(colors.params.find("tex1")->floats == std::vector<float>{1, 0, 0});
+  CHECK(colors.params.find("tex2")->floats == std::vector<float>{0, 0, 1});
+  CHECK(colors.params.get_float("uscale") == 4);
 }
 
 TEST_CASE("shared corpus: every LuxRender scene converts to pbrt-v3, pbrt-v4, Mitsuba 0.6 and Mitsuba 3, and the output reads back") {
