@@ -601,7 +601,7 @@ void Converter::light(Light& l) {
     for (const char* n : {"from", "to"})
       if (auto q = same(in.get({n}), n)) out.add(*q);
     out.add(ParamList::make_float("coneangle", {float(cone)}, l.loc));
-    out.add(ParamList::make_float("conedelta", {float(delta)}, l.loc));
+    out.add(ParamList::make_float("conedeltaangle", {float(delta)}, l.loc));
   } else if (t == "distant") {
     intensity("L");
     for (const char* n : {"from", "to"})

@@ -829,7 +829,7 @@ void Converter::light(Light& l) {
     double cutoff = in.num({"cutoffAngle", "cutoff_angle"}).value_or(20);
     double beam = in.num({"beamWidth", "beam_width"}).value_or(cutoff * 3 / 4);
     out.add(ParamList::make_float("coneangle", {float(cutoff)}));
-    out.add(ParamList::make_float("conedelta", {float(cutoff - beam)}));
+    out.add(ParamList::make_float("conedeltaangle", {float(cutoff - beam)}));
     // Mitsuba's spot shines along +z of to_world, as pbrt's does from (0,0,0) to (0,0,1).
     if (in.get({"cutoffAngle", "cutoff_angle"}))
       d_.warning(Group::Approximated, l.loc, "spot", "spot falloff: Mitsuba interpolates linearly in angle, pbrt smoothly in cosine");

@@ -390,7 +390,7 @@ void Converter::light(Light& l) {
     for (const char* n : {"from", "to"})
       if (auto q = same(in.get({n}), n)) out.add(*q);
     out.add(ParamList::make_float("coneangle", {float(in.num({"coneangle"}).value_or(30))}, l.loc));
-    out.add(ParamList::make_float("conedeltaangle", {float(in.num({"conedelta"}).value_or(5))}, l.loc));
+    out.add(ParamList::make_float("conedeltaangle", {float(in.num({"conedeltaangle"}).value_or(5))}, l.loc));
   } else if (t == "distant") {
     colour("L", {1, 1, 1});
     for (const char* n : {"from", "to"})

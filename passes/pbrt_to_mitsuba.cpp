@@ -793,7 +793,7 @@ void Converter::light(Light& l) {
     l.light_to_world = AnimatedTransform();
   } else if (t == "spot") {
     if (auto i = spectrum(in.get("I"), "intensity", scale)) out.add(*i);
-    const double cone = in.num("coneangle").value_or(30), delta = in.num("conedelta").value_or(5);
+    const double cone = in.num("coneangle").value_or(30), delta = in.num("conedeltaangle").value_or(5);
     out.add(ParamList::make_float("cutoff_angle", {float(cone)}, l.loc));
     out.add(ParamList::make_float("beam_width", {float(cone - delta)}, l.loc));
     // Mitsuba's spot shines along +z of its to_world: a frame from `from` towards `to`.

@@ -209,3 +209,15 @@ TEST_CASE("pbrt -> Mitsuba: a constant texture's users take its value; a coated 
   CHECK(c.type == "conductor");
   CHECK(c.params.get_string("material") == "Au");
 }
+
+TEST_CASE("pbrt <-> Mitsuba spot lights: coneangle and conedeltaangle (pbrt's names) as cutoff_angle and beam_width") {
+  auto t = to_mitsuba("WorldBegin\nLightSource \"spot\" \"float coneangle\" 30 \"float conedeltaangle\" 10\n");
+  const Light& m = t->back.lights[0];
+  CHECK(m.params.get_float("cutoff_angle") == 30);
+  CHECK(m.params.get_float("beam_width") == 20);
+  DiagnosticEngine* d;
+  std::unique_ptr<There> keep;
+  Scene back = round_trip("WorldBegin\nLightSource \"spot\" \"float coneangle\" 30 \"float conedeltaangle\" 10\n", d, keep);
+  CHECK(back.lights[0].params.get_float("coneangle") == 30);
+  CHECK(back.lights[0].params.get_float("conedeltaangle") == 10);
+}
