@@ -86,8 +86,9 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
                  "keep: meshes as in the source; ply: inline triangle meshes to binary PLY files next to the output")
       ->check(CLI::IsMember({"keep", "ply"}));
   app.add_option("--includes", o.includes,
-                 "flatten: one output file (default); keep: each included file rewritten as its own file")
-      ->check(CLI::IsMember({"flatten", "keep"}));
+                 "flatten: one output file (default); keep: each included file rewritten as its own file; split (--to lux): "
+                 "LuxRender's .lxs + .lxm (textures, materials) + .lxo (lights, geometry)")
+      ->check(CLI::IsMember({"flatten", "keep", "split"}));
   app.add_option("--ply-min-triangles", o.ply_min_triangles,
                  "with --mesh-format=ply: meshes with fewer triangles stay inline (default 64)");
   app.add_option("--stream-window", o.stream_window,
@@ -146,7 +147,11 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
       return kExitUsage;
     }
   }
-  if (o.includes == "keep" && o.output.empty() && !o.lint && !o.emit_ir) {
+  if (o.includes == "split" && o.to != Format::Lux) {
+    std::cerr << "scenec: error: --includes=split is LuxRender's .lxs/.lxm/.lxo layout: it needs --to lux\n";
+    return kExitUsage;
+  }
+  if (o.includes != "flatten" && o.output.empty() && !o.lint && !o.emit_ir) {
     std::cerr << "scenec: error: --includes=keep needs -o: the included files go next to the output\n";
     return kExitUsage;
   }

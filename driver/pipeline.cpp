@@ -172,6 +172,18 @@ int Run::whole_scene(bool mitsuba_in) {
     }
     PbrtWriteOptions wo = pbrt_write_options(o_, source_dialect);
     std::string include_error;
+    if (o_.includes == "split") {  // LuxRender's scene.lxs + scene.lxm + scene.lxo
+      for (const char* ext : {".lxm", ".lxo"}) {
+        fs::path p = out_path_;
+        p.replace_extension(ext);
+        if (is_an_input(sm, p)) return io_fail(p.string(), "it is an input of this conversion");
+        auto sink = std::make_unique<OutputSink>();
+        if (!sink->open(p.string(), err)) return io_fail(p.string(), err);
+        (std::string(ext) == ".lxm" ? wo.lux_materials : wo.lux_geometry) = sink.get();
+        (std::string(ext) == ".lxm" ? wo.lux_materials_name : wo.lux_geometry_name) = p.filename().string();
+        files.push_back(std::move(sink));
+      }
+    }
     if (o_.includes == "keep") {
       wo.open_include = [&](const std::string& rel) -> OutputSink* {
         fs::path p = out_path_.parent_path() / rel;

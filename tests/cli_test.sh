@@ -56,6 +56,11 @@ WorldEnd
 check lux-to-lux 0 "$scenec" "$tmp/s.lxs" --to lux -o "$tmp/t.lxs"
 grep -q 'LightGroup "sun"' "$tmp/t.lxs" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: lux -> lux lost the light group"; }
 check lux-lint 0 "$scenec" --lint "$tmp/s.lxs" --to lux
+check lux-split 0 "$scenec" "$tmp/s.lxs" --to lux --includes=split -o "$tmp/split.lxs"
+[ -e "$tmp/split.lxm" ] && [ -s "$tmp/split.lxo" ] && grep -q 'Include "split.lxo"' "$tmp/split.lxs" && pass=$((pass + 1)) ||
+  { fail=$((fail + 1)); echo "FAIL: --includes=split did not write split.lxs + .lxm + .lxo"; }
+check lux-split-reads 0 "$scenec" "$tmp/split.lxs" --to pbrt-v4 -o "$tmp/split.pbrt"
+check split-needs-lux 2 "$scenec" "$tmp/s.lxs" --to pbrt-v4 --includes=split -o "$tmp/x.pbrt"
 check lux-to-pbrt 0 "$scenec" "$tmp/s.lxs" --to pbrt-v4 -o "$tmp/t.pbrt"
 contains lux-to-pbrt "the sun -> a distant light"
 grep -q 'LightSource "distant"' "$tmp/t.pbrt" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: lux -> pbrt-v4 lost the sun"; }

@@ -572,6 +572,13 @@ void Writer::header() {
   if (lux() && r.renderer) plugin("Renderer", *r.renderer);
   if (r.accelerator) plugin("Accelerator", *r.accelerator);
   *b_ += "\nWorldBegin\n";
+  if (o_.lux_materials && o_.lux_geometry) {
+    for (const std::string* name : {&o_.lux_materials_name, &o_.lux_geometry_name}) {
+      *b_ += "Include ";
+      append_quoted((*b_), *name);
+      *b_ += '\n';
+    }
+  }
   // WorldBegin resets the transform, not the media.
   st_.ctm = AnimatedTransform{};
   st_.have_ctm = true;
@@ -589,6 +596,28 @@ void Writer::world() {
   for (auto& sh : s_->shapes)
     for (auto& q : sh.params.items()) values += q.value_count();
   const bool big_entities = !s_->shapes.empty() && values / s_->shapes.size() >= o_.parallel_min_values;
+  if (o_.lux_materials && o_.lux_geometry) {
+    // LuxRender's split: definitions first (they precede their uses there too), then the
+    // rest. Definitions change only the transform, so the geometry file prints its first one.
+    auto part = [&](OutputSink* sink, bool definitions) {
+      out_ = sink;
+      b_ = &sink->buffer();
+      for (const EntityRef& e : s_->order) {
+        const bool def = e.kind == EntityRef::Kind::Texture || e.kind == EntityRef::Kind::Material;
+        if (def != definitions) continue;
+        entity(e);
+        flush();
+      }
+      out_->maybe_flush();
+    };
+    OutputSink* main = out_;
+    part(o_.lux_materials, true);
+    st_.have_ctm = false;
+    part(o_.lux_geometry, false);
+    out_ = main;
+    b_ = &main->buffer();
+    return;
+  }
   if (!s_->include_outputs.empty() || o_.threads < 2 || !big_entities) {
     for (const EntityRef& e : s_->order) {
       route(entity_loc(e));

@@ -24,6 +24,12 @@ struct PbrtWriteOptions {
   // file, given its path relative to the main output. Its entities are printed there, and
   // `Include "path"` where it began.
   std::function<OutputSink*(const std::string& relative_path)> open_include;
+  // LuxRender's usual layout: textures and named materials printed into `lux_materials`,
+  // lights and geometry into `lux_geometry`, and the main file includes both after
+  // WorldBegin (by these names, relative to it).
+  OutputSink* lux_materials = nullptr;
+  OutputSink* lux_geometry = nullptr;
+  std::string lux_materials_name, lux_geometry_name;
 };
 
 void write_pbrt(const Scene& scene, OutputSink& out, const PbrtWriteOptions& opts);
