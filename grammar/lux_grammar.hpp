@@ -42,21 +42,7 @@ inline bool is_keyword(std::string_view w) {
 }
 
 // A keyword is a whole bare word found in the table.
-struct keyword {
-  using rule_t = keyword;
-  using subs_t = pg::empty_list;
-  template <pg::apply_mode, pg::rewind_mode, template <typename...> class Action,
-            template <typename...> class Control, class ParseInput, class... States>
-  static bool match(ParseInput& in, States&&...) {
-    const char* p = in.current();
-    const char* q = p;
-    const char* end = in.end();
-    while (q < end && is_token_char(*q)) ++q;
-    if (q == p || !is_keyword(std::string_view(p, size_t(q - p)))) return false;
-    in.bump_in_this_line(size_t(q - p));
-    return true;
-  }
-};
+struct keyword : keyword_in_table<is_keyword> {};
 
 // Bare booleans (LuxRender's lexer takes true/false unquoted as well as quoted).
 struct bare_bool : pg::seq<pg::sor<TAO_PEGTL_STRING("true"), TAO_PEGTL_STRING("false")>, pg::not_at<token_char>> {};

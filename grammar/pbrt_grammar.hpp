@@ -50,23 +50,8 @@ inline bool is_keyword(std::string_view w) {
   return false;
 }
 
-// A keyword is a whole bare word (`AttributeBeginX` is not AttributeBegin) found in the
-// table: one scan and a binary search, not one string comparison per keyword.
-struct keyword {
-  using rule_t = keyword;
-  using subs_t = pg::empty_list;
-  template <pg::apply_mode, pg::rewind_mode, template <typename...> class Action,
-            template <typename...> class Control, class ParseInput, class... States>
-  static bool match(ParseInput& in, States&&...) {
-    const char* p = in.current();
-    const char* q = p;
-    const char* end = in.end();
-    while (q < end && is_token_char(*q)) ++q;
-    if (q == p || !is_keyword(std::string_view(p, size_t(q - p)))) return false;
-    in.bump_in_this_line(size_t(q - p));
-    return true;
-  }
-};
+// A keyword is a whole bare word found in the table (grammar/tokens.hpp).
+struct keyword : keyword_in_table<is_keyword> {};
 
 template <class... Kw>
 struct keywords : pg::seq<pg::sor<Kw...>, pg::not_at<token_char>> {};

@@ -2,6 +2,8 @@
 // brackets. The string rule is parameterized by its escape set, because pbrt-v4 and
 // LuxRender accept different escapes. Only syntax lives here: no actions, no state.
 #pragma once
+#include <string_view>
+
 #include <tao/pegtl.hpp>
 
 namespace scenec::grammar {
@@ -43,6 +45,25 @@ struct quoted_string_body : pg::star<pg::sor<string_plain, Escape>> {};
 template <class Escape>
 struct quoted_string
     : pg::seq<pg::one<'"'>, quoted_string_body<Escape>, pg::sor<string_close, unterminated_string>> {};
+
+// A directive keyword: a whole bare word (`AttributeBeginX` is not AttributeBegin) that
+// `is_keyword` finds in a format's table; one scan, then the table lookup.
+template <bool (*IsKeyword)(std::string_view)>
+struct keyword_in_table {
+  using rule_t = keyword_in_table;
+  using subs_t = pg::empty_list;
+  template <pg::apply_mode, pg::rewind_mode, template <typename...> class Action,
+            template <typename...> class Control, class ParseInput, class... States>
+  static bool match(ParseInput& in, States&&...) {
+    const char* p = in.current();
+    const char* q = p;
+    const char* end = in.end();
+    while (q < end && is_token_char(*q)) ++q;
+    if (q == p || !IsKeyword(std::string_view(p, size_t(q - p)))) return false;
+    in.bump_in_this_line(size_t(q - p));
+    return true;
+  }
+};
 
 // Error messages for the failure rules above (PEGTL's must_if control).
 struct token_errors {

@@ -29,18 +29,12 @@ bool reads(const PluginSchema& schema, const Param& p, std::string_view kind) {
   return false;
 }
 
-PluginCategory lookup_category(PluginCategory c) {
-  if (c == PluginCategory::FloatTexture) return PluginCategory::SpectrumTexture;
-  if (c == PluginCategory::AreaLight) return PluginCategory::Light;
-  return c;
-}
-
 }  // namespace
 
 void check_mitsuba_params(Scene& scene, Dialect version, DiagnosticEngine& diags, UnreadProperty what) {
   auto check = [&](PluginCategory c, Plugin& p, std::string_view tag) {
     if (p.type.empty() || p.carried) return;
-    const PluginSchema* schema = find_plugin_schema(version, lookup_category(c), p.type);
+    const PluginSchema* schema = find_plugin_schema(version, mitsuba_category(c), p.type);
     if (!schema) return;  // a plugin that reads nothing, or one the version lacks (reported elsewhere)
     auto& items = p.params.items();
     for (auto it = items.begin(); it != items.end();) {

@@ -1,6 +1,8 @@
 #include "passes/lux_to_pbrt.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -16,15 +18,6 @@ using In = ParamReader;
 
 void report_unused(const Plugin& p, DiagnosticEngine& d, std::string_view what) {
   report_unused_params(p, d, what, "pbrt");
-}
-
-// A LuxRender colour or float parameter kept under `name` (the same types pbrt-v3 has).
-std::optional<Param> same(const Param* q, std::string name) {
-  if (!q) return std::nullopt;
-  Param p = *q;
-  p.name = std::move(name);
-  p.spelled_type = {};
-  return p;
 }
 
 // The CIE Y of a linear sRGB colour (Rec. 709 primaries, D65): LuxRender's luminance of L.
@@ -57,6 +50,11 @@ class Converter {
     return nullptr;
   }
   Param held_;
+  // glass2's index of refraction is its interior volume's "fresnel": per glass2 material,
+  // the one its shapes' interiors give.
+  std::map<uint32_t, double> glass2_index_;
+  uint32_t current_ = 0;  // the material being converted
+  void find_glass2_indices();
   void camera();
   void film();
   void filter();
@@ -284,12 +282,12 @@ void Converter::medium(Medium& m) {
   ParamList out;
   if (m.type == "homogeneous" || m.type == "clear") {
     if (m.type == "clear") {  // absorption only
-      if (auto a = same(in.get({"absorption"}), "sigma_a")) out.add(*a);
+      if (auto a = renamed(in.get({"absorption"}), "sigma_a")) out.add(*a);
       else out.add(ParamList::make_typed(ParamType::Rgb, "sigma_a", {0, 0, 0}, m.loc));
       out.add(ParamList::make_typed(ParamType::Rgb, "sigma_s", {0, 0, 0}, m.loc));
     } else {
-      out.add(same(in.get({"sigma_a"}), "sigma_a").value_or(ParamList::make_typed(ParamType::Rgb, "sigma_a", {1, 1, 1}, m.loc)));
-      out.add(same(in.get({"sigma_s"}), "sigma_s").value_or(ParamList::make_typed(ParamType::Rgb, "sigma_s", {0, 0, 0}, m.loc)));
+      out.add(renamed(in.get({"sigma_a"}), "sigma_a").value_or(ParamList::make_typed(ParamType::Rgb, "sigma_a", {1, 1, 1}, m.loc)));
+      out.add(renamed(in.get({"sigma_s"}), "sigma_s").value_or(ParamList::make_typed(ParamType::Rgb, "sigma_s", {0, 0, 0}, m.loc)));
       if (const Param* g = in.get({"g"}); g && !g->floats.empty()) {
         const float mean = g->floats.size() >= 3 ? (g->floats[0] + g->floats[1] + g->floats[2]) / 3 : g->floats[0];
         if (g->floats.size() >= 3 && (g->floats[0] != g->floats[1] || g->floats[1] != g->floats[2]))
@@ -432,24 +430,24 @@ void Converter::material(Material& m) {
   if (in.flag({"compo_visible_material"}) == false)
     d_.warning(Group::Unsupported, m.loc, "compo_visible_material", "a material hidden from the camera: pbrt shows it");
   // The bump map is pbrt-v3's; the distance LuxRender differentiates it over is its own.
-  if (auto b = same(in.get({"bumpmap"}), "bumpmap")) out.add(*b);
+  if (auto b = renamed(in.get({"bumpmap"}), "bumpmap")) out.add(*b);
   in.consume({"bumpmapsampledistance"});
   // LuxRender's roughness is the GGX alpha itself (SchlickDistribution: D with alpha^2 = u v).
   auto roughness = [&](double def) {
     const Param* u = in.get({"uroughness"});
     const Param* v = in.get({"vroughness"});
     for (auto [q, name] : {std::pair{u, "uroughness"}, std::pair{v, "vroughness"}})
-      out.add(same(q, name).value_or(ParamList::make_float(name, {float(def)}, m.loc)));
+      out.add(renamed(q, name).value_or(ParamList::make_float(name, {float(def)}, m.loc)));
     out.add(ParamList::make_bool("remaproughness", false, m.loc));
   };
   auto keep = [&](const char* from, const char* to, std::initializer_list<float> def) {
-    if (auto q = same(in.get({from}), to)) out.add(*q);
+    if (auto q = renamed(in.get({from}), to)) out.add(*q);
     else if (def.size() == 1) out.add(ParamList::make_float(to, def, m.loc));
     else out.add(ParamList::make_typed(ParamType::Rgb, to, def, m.loc));
   };
   if (t == "matte") {
     keep("Kd", "Kd", {0.9f, 0.9f, 0.9f});  // LuxRender's default, pbrt-v3's is 0.5
-    if (auto q = same(in.get({"sigma"}), "sigma")) out.add(*q);  // Oren-Nayar, degrees, in both
+    if (auto q = renamed(in.get({"sigma"}), "sigma")) out.add(*q);  // Oren-Nayar, degrees, in both
   } else if (t == "glossy" || t == "glossy_lossy" || t == "substrate" || t == "plastic") {
     keep("Kd", "Kd", {1, 1, 1});
     // Ks is the reflectance at normal incidence; an index replaces it by ((n - 1) / (n + 1))^2.
@@ -473,9 +471,11 @@ void Converter::material(Material& m) {
     keep("Kt", "Kt", {1, 1, 1});
     double index = in.num({"index"}).value_or(1.5);
     if (t == "glass2") {
-      // glass2 takes its index from the interior volume's "fresnel" (read where shapes use it).
-      index = 1.5;
-      d_.note(Group::Approximated, m.loc, "glass2", "glass2's index comes from its interior volume; 1.5 unless the shapes say otherwise");
+      auto it = glass2_index_.find(current_);
+      index = it != glass2_index_.end() ? it->second : 1.5;
+      if (it == glass2_index_.end())
+        d_.warning(Group::Approximated, m.loc, "glass2",
+                   "glass2 takes its index from its shapes' interior volume, and none gives one: 1.5");
     }
     out.add(ParamList::make_float("index", {float(index)}, m.loc));
     if (t == "roughglass") roughness(0.001);
@@ -519,7 +519,36 @@ void Converter::material(Material& m) {
     }
   } else if (t == "null") {
     t = "none";  // pbrt-v3's "no surface": only bounds media
-  } else if (t == "shinymetal" || t == "metal2" || t == "carpaint" || t == "glossycoating") {
+  } else if (t == "metal2") {
+    // metal2's fresnel: a preset metal, or a colour of normal-incidence reflectance R, which
+    // eta 1 and k = 2 sqrt(R / (1 - R)) reproduce (((n-1)^2 + k^2) / ((n+1)^2 + k^2) = R).
+    roughness(0.1);
+    const Param* f = in.get({"fresnel"});
+    const uint32_t ti = f && f->type == ParamType::Texture && !f->strings.empty() ? s_.find_texture(f->strings[0]) : kNone;
+    const Texture* tex = ti == kNone ? nullptr : &s_.textures[ti];
+    const MetalPreset* preset = nullptr;
+    if (tex && (tex->type == "preset" || tex->type == "fresnelname"))
+      for (const MetalPreset& x : kMetals)
+        if (tex->params.get_string("name") == x.name) preset = &x;
+    if (preset) {
+      out.add(ParamList::make_typed(ParamType::Rgb, "eta", {preset->eta[0], preset->eta[1], preset->eta[2]}, m.loc));
+      out.add(ParamList::make_typed(ParamType::Rgb, "k", {preset->k[0], preset->k[1], preset->k[2]}, m.loc));
+    } else if (const Param* kr = tex && tex->type == "fresnelcolor" ? tex->params.find("Kr") : nullptr;
+               kr && kr->floats.size() == 3) {
+      std::vector<float> k(3);
+      for (size_t i = 0; i < 3; ++i) {
+        const double r = std::clamp(double(kr->floats[i]), 0.0, 0.999);
+        k[i] = float(2 * std::sqrt(r / (1 - r)));
+      }
+      out.add(ParamList::make_typed(ParamType::Rgb, "eta", {1, 1, 1}, m.loc));
+      out.add(ParamList::make_typed(ParamType::Rgb, "k", k, m.loc));
+      d_.warning(Group::Approximated, m.loc, "fresnel", "metal2 by a fresnel colour -> eta 1 and the k of the same normal-incidence reflectance");
+    } else {
+      d_.warning(Group::Approximated, m.loc, "fresnel", "metal2's fresnel is not a preset or a colour here: pbrt-v3's copper");
+    }
+    in.consume({"fresnel"});
+    t = "metal";
+  } else if (t == "shinymetal" || t == "carpaint" || t == "glossycoating") {
     // Metals given by their look: the nearest pbrt-v3 metal or substrate.
     if (t == "shinymetal") {
       keep("Kr", "Kr", {1, 1, 1});
@@ -583,13 +612,13 @@ void Converter::light(Light& l) {
     if (power > 0 && efficacy > 0 && solid_angle > 0) gain *= power * efficacy / (solid_angle * luminance(L));
   };
   auto intensity = [&](const char* name) {
-    out.add(same(L, name).value_or(ParamList::make_typed(ParamType::Rgb, name, {1, 1, 1}, l.loc)));
+    out.add(renamed(L, name).value_or(ParamList::make_typed(ParamType::Rgb, name, {1, 1, 1}, l.loc)));
   };
   constexpr double kPi = std::numbers::pi;
   if (t == "point") {
     renormalize(4 * kPi);
     intensity("I");  // LuxRender's point L is pbrt's I (DESIGN.md §3)
-    if (auto f = same(in.get({"from"}), "from")) out.add(*f);
+    if (auto f = renamed(in.get({"from"}), "from")) out.add(*f);
     if (in.get({"mapname"}) || in.get({"iesname"}))
       d_.warning(Group::Unsupported, l.loc, "mapname", "a point light's goniometric map is not converted: dropped");
     in.consume({"mapname", "iesname", "flipz"});
@@ -599,16 +628,16 @@ void Converter::light(Light& l) {
     renormalize(2 * kPi * (1 - 0.5 * (std::cos((cone - delta) * kDeg) + std::cos(cone * kDeg))));
     intensity("I");
     for (const char* n : {"from", "to"})
-      if (auto q = same(in.get({n}), n)) out.add(*q);
+      if (auto q = renamed(in.get({n}), n)) out.add(*q);
     out.add(ParamList::make_float("coneangle", {float(cone)}, l.loc));
     out.add(ParamList::make_float("conedeltaangle", {float(delta)}, l.loc));
   } else if (t == "distant") {
     intensity("L");
     for (const char* n : {"from", "to"})
-      if (auto q = same(in.get({n}), n)) out.add(*q);
+      if (auto q = renamed(in.get({n}), n)) out.add(*q);
   } else if (t == "infinite" || t == "infinitesample") {
     intensity("L");
-    if (auto m = same(in.get({"mapname"}), "mapname")) out.add(*m);
+    if (auto m = renamed(in.get({"mapname"}), "mapname")) out.add(*m);
     if (auto mp = in.str({"mapping"}); mp && *mp != "latlong")
       d_.warning(Group::Approximated, l.loc, "mapping", fmt::format("environment mapping \"{}\" read as latitude-longitude", *mp));
     in.consume({"mapping", "gamma"});
@@ -637,7 +666,7 @@ void Converter::light(Light& l) {
   } else if (t == "goniometric" || t == "projection") {
     intensity("I");
     for (const char* n : {"mapname", "fov"})
-      if (auto q = same(in.get({n}), n)) out.add(*q);
+      if (auto q = renamed(in.get({n}), n)) out.add(*q);
     if (t == "goniometric") renormalize(4 * kPi);
   } else {
     d_.warning(Group::Unsupported, l.loc, t, fmt::format("light \"{}\" has no pbrt equivalent: dropped", t));
@@ -674,7 +703,7 @@ void Converter::area_light(AreaLight& a, const Shape& sh) {
   if (in.get({"mapname"}) || in.get({"iesname"}))
     d_.warning(Group::Unsupported, a.loc, "mapname", "an area light's goniometric map is not converted: dropped");
   in.consume({"mapname", "iesname", "flipz"});
-  out.add(same(L, "L").value_or(ParamList::make_typed(ParamType::Rgb, "L", {1, 1, 1}, a.loc)));
+  out.add(renamed(L, "L").value_or(ParamList::make_typed(ParamType::Rgb, "L", {1, 1, 1}, a.loc)));
   if (gain != 1) out.add(ParamList::make_typed(ParamType::Rgb, "scale", {float(gain), float(gain), float(gain)}, a.loc));
   if (!a.group.empty()) d_.note(Group::Unsupported, a.loc, "LightGroup", "pbrt has no light groups: the light is kept, its group is not");
   report_unused(a, d_, "area light");
@@ -718,7 +747,28 @@ void colour_checkers(Scene& s) {
   }
 }
 
+void Converter::find_glass2_indices() {
+  auto visit = [&](const Shape& sh) {
+    if (sh.material == kNone || s_.materials[sh.material].type != "glass2" || sh.inside_medium.empty()) return;
+    const Medium* v = s_.find_medium(sh.inside_medium);
+    if (!v) return;
+    const Param* f = v->params.find("fresnel");
+    if (f && f->type == ParamType::Texture)
+      d_.warning(Group::Approximated, f->loc, "fresnel", "a volume's fresnel texture (dispersion) -> its index is taken as 1.5");
+    const double n = f && f->type != ParamType::Texture && !f->floats.empty() ? f->floats[0] : 1.5;
+    auto [it, added] = glass2_index_.emplace(sh.material, n);
+    if (!added && std::abs(it->second - n) > 1e-6)
+      d_.warning(Group::Approximated, sh.loc, "glass2",
+                 fmt::format("glass2 \"{}\" sits in volumes of index {} and {}: pbrt's glass has one, {} is used",
+                             s_.materials[sh.material].name, it->second, n, it->second));
+  };
+  for (const Shape& sh : s_.shapes) visit(sh);
+  for (const ObjectDef& od : s_.objects)
+    for (const Shape& sh : od.shapes) visit(sh);
+}
+
 void Converter::run() {
+  find_glass2_indices();
   film();
   camera();
   filter();
@@ -726,7 +776,7 @@ void Converter::run() {
   integrator();
   for (Texture& t : s_.textures) texture(t);
   colour_checkers(s_);
-  for (Material& m : s_.materials) material(m);
+  for (current_ = 0; current_ < s_.materials.size(); ++current_) material(s_.materials[current_]);
   for (Medium& m : s_.media) medium(m);
   forget_dropped_media(s_);
   for (Light& l : s_.lights) light(l);

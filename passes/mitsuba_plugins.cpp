@@ -55,16 +55,16 @@ const std::vector<Row>& table() {
   return rows;
 }
 
-PluginCategory normalize(PluginCategory c) {
+}  // namespace
+
+PluginCategory mitsuba_category(PluginCategory c) {
   if (c == PluginCategory::FloatTexture) return PluginCategory::SpectrumTexture;
   if (c == PluginCategory::AreaLight) return PluginCategory::Light;
   return c;
 }
 
-}  // namespace
-
 std::string_view mitsuba_tag(PluginCategory c) {
-  switch (normalize(c)) {
+  switch (mitsuba_category(c)) {
     case PluginCategory::Camera: return "sensor";
     case PluginCategory::Sampler: return "sampler";
     case PluginCategory::Film: return "film";
@@ -81,7 +81,7 @@ std::string_view mitsuba_tag(PluginCategory c) {
 }
 
 std::vector<std::string_view> mitsuba_plugins(Dialect version, PluginCategory c) {
-  c = normalize(c);
+  c = mitsuba_category(c);
   for (const Row& r : table())
     if (r.c == c) return version == Dialect::Mitsuba3 ? r.v3 : r.v06;
   return {};

@@ -11,6 +11,8 @@
 
 namespace scenec {
 
+// The category Mitsuba files a plugin under: float textures are textures, area lights emitters.
+PluginCategory mitsuba_category(PluginCategory c);
 // The XML tag for a category ("bsdf", "emitter", "rfilter"...).
 std::string_view mitsuba_tag(PluginCategory c);
 bool mitsuba_has_plugin(Dialect version, PluginCategory c, std::string_view type);

@@ -1,5 +1,6 @@
 #include "passes/mitsuba_to_pbrt.hpp"
 
+#include "passes/param_reader.hpp"
 #include "passes/plugin_walk.hpp"
 #include "passes/sun_position.hpp"
 
@@ -33,28 +34,7 @@ std::optional<double> named_ior(std::string_view n) {
 }
 
 // Reads Mitsuba parameters under either spelling (camelCase 0.6, snake_case 3).
-struct In {
-  const ParamList& p;
-  const Param* get(std::initializer_list<std::string_view> names) const {
-    for (auto n : names)
-      if (const Param* q = p.find(n)) return q;
-    return nullptr;
-  }
-  // Marks parameters as handled (they need nothing in pbrt).
-  void consume(std::initializer_list<std::string_view> names) const {
-    for (auto n : names) p.find(n);
-  }
-  std::optional<double> num(std::initializer_list<std::string_view> names) const {
-    const Param* q = get(names);
-    if (!q) return std::nullopt;
-    if (!q->floats.empty()) return q->floats[0];
-    if (q->type == ParamType::Integer && !q->ints.empty()) return q->ints[0];
-    return std::nullopt;
-  }
-  std::optional<std::string> str(std::initializer_list<std::string_view> names) const {
-    const Param* q = get(names);
-    return q && !q->strings.empty() ? std::optional(q->strings[0]) : std::nullopt;
-  }
+struct In : ParamReader {
   std::optional<double> ior(std::initializer_list<std::string_view> names, double def, DiagnosticEngine& d, SourceLoc at) const {
     const Param* q = get(names);
     if (!q) return def;

@@ -42,4 +42,14 @@ struct ParamReader {
   }
 };
 
+// A copy of `q` (if any) under another name, without its source spelling: a parameter
+// carried over unchanged but for its name.
+inline std::optional<Param> renamed(const Param* q, std::string name) {
+  if (!q) return std::nullopt;
+  Param p = *q;
+  p.name = std::move(name);
+  p.spelled_type = {};
+  return p;
+}
+
 }  // namespace scenec

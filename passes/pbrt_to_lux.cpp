@@ -19,14 +19,6 @@ void report_unused(const Plugin& p, DiagnosticEngine& d, std::string_view what) 
   report_unused_params(p, d, what, "LuxRender");
 }
 
-std::optional<Param> same(const Param* q, std::string name) {
-  if (!q) return std::nullopt;
-  Param p = *q;
-  p.name = std::move(name);
-  p.spelled_type = {};
-  return p;
-}
-
 // pbrt-v3's scale is a spectrum, LuxRender's gain a float: a grey scale is the gain, a
 // coloured one goes into the colour it scales.
 struct Scale {
@@ -205,8 +197,8 @@ void Converter::texture(Texture& t) {
       if (q.name != "tex1" && q.name != "tex2") c.params.add(q);
     ParamList mix;
     mix.add(ParamList::make_texture("amount", c.name, t.loc));
-    mix.add(same(in.get({"tex2"}), "tex1").value_or(ParamList::make_typed(ParamType::Rgb, "tex1", {0, 0, 0}, t.loc)));
-    mix.add(same(in.get({"tex1"}), "tex2").value_or(ParamList::make_typed(ParamType::Rgb, "tex2", {1, 1, 1}, t.loc)));
+    mix.add(renamed(in.get({"tex2"}), "tex1").value_or(ParamList::make_typed(ParamType::Rgb, "tex1", {0, 0, 0}, t.loc)));
+    mix.add(renamed(in.get({"tex1"}), "tex2").value_or(ParamList::make_typed(ParamType::Rgb, "tex2", {1, 1, 1}, t.loc)));
     in.consume({"dimension", "aamode"});
     report_unused(t, d_, "texture");
     made_.push_back({std::move(c), {EntityRef::Kind::Texture, current_}});
@@ -241,7 +233,7 @@ void Converter::material(Material& m) {
   In in{m.params};
   ParamList out;
   std::string t = m.type;
-  if (auto b = same(in.get({"bumpmap"}), "bumpmap")) out.add(*b);
+  if (auto b = renamed(in.get({"bumpmap"}), "bumpmap")) out.add(*b);
   const bool remap = in.flag({"remaproughness"}).value_or(true);
   in.consume({"remaproughness"});
   // Roughness as LuxRender's u/v roughness; `def` is pbrt-v3's default for the material.
@@ -252,7 +244,7 @@ void Converter::material(Material& m) {
     for (auto [q, name] : {std::pair{u ? u : r, "uroughness"}, std::pair{v ? v : r, "vroughness"}}) {
       if (q && q->type == ParamType::Texture) {
         d_.warning(Group::Approximated, q->loc, q->name, "a textured roughness is passed as it is (LuxRender's is the alpha itself)");
-        out.add(*same(q, name));
+        out.add(*renamed(q, name));
         continue;
       }
       const double value = q && !q->floats.empty() ? q->floats[0] : def;
@@ -260,13 +252,13 @@ void Converter::material(Material& m) {
     }
   };
   auto keep = [&](const char* from, const char* to, std::initializer_list<float> def) {
-    if (auto q = same(in.get({from}), to)) out.add(*q);
+    if (auto q = renamed(in.get({from}), to)) out.add(*q);
     else if (def.size() == 1) out.add(ParamList::make_float(to, def, m.loc));
     else out.add(ParamList::make_typed(ParamType::Rgb, to, def, m.loc));
   };
   if (t == "matte" || t == "") {
     keep("Kd", "Kd", {0.5f, 0.5f, 0.5f});  // pbrt-v3's default, LuxRender's is 0.9
-    if (auto q = same(in.get({"sigma"}), "sigma")) out.add(*q);
+    if (auto q = renamed(in.get({"sigma"}), "sigma")) out.add(*q);
     t = "matte";
   } else if (t == "plastic" || t == "substrate" || t == "uber") {
     keep("Kd", "Kd", {0.25f, 0.25f, 0.25f});
@@ -280,7 +272,7 @@ void Converter::material(Material& m) {
     keep("Kr", "Kr", {1, 1, 1});
     keep("Kt", "Kt", {1, 1, 1});
     // pbrt-v3 reads eta (or its old name index): LuxRender's index.
-    if (auto q = same(in.get({"eta", "index"}), "index")) out.add(*q);
+    if (auto q = renamed(in.get({"eta", "index"}), "index")) out.add(*q);
     else out.add(ParamList::make_float("index", {1.5f}, m.loc));
     in.consume({"eta", "index"});
     if (in.get({"uroughness"}) || in.get({"vroughness"}) || in.get({"roughness"})) {
@@ -362,7 +354,7 @@ void Converter::medium(Medium& m) {
   const float k = float(in.num({"scale"}).value_or(1));
   ParamList out;
   for (auto [name, def] : {std::pair{"sigma_a", 0.0011f}, std::pair{"sigma_s", 2.55f}}) {
-    Param q = same(in.get({name}), name).value_or(ParamList::make_typed(ParamType::Rgb, name, {def, def, def}, m.loc));
+    Param q = renamed(in.get({name}), name).value_or(ParamList::make_typed(ParamType::Rgb, name, {def, def, def}, m.loc));
     for (float& v : q.floats) v *= k;  // pbrt-v3's scale folded in
     out.add(std::move(q));
   }
@@ -379,30 +371,30 @@ void Converter::light(Light& l) {
   std::string t = l.type;
   const Scale sc = scale_of(in.get({"scale"}));
   auto colour = [&](const char* from, std::initializer_list<float> def) {
-    Param p = same(in.get({from}), "L").value_or(ParamList::make_typed(ParamType::Rgb, "L", def, l.loc));
+    Param p = renamed(in.get({from}), "L").value_or(ParamList::make_typed(ParamType::Rgb, "L", def, l.loc));
     out.add(tinted(std::move(p), sc));
   };
   if (t == "point") {
     colour("I", {1, 1, 1});  // pbrt's I is LuxRender's point L
-    if (auto f = same(in.get({"from"}), "from")) out.add(*f);
+    if (auto f = renamed(in.get({"from"}), "from")) out.add(*f);
   } else if (t == "spot") {
     colour("I", {1, 1, 1});
     for (const char* n : {"from", "to"})
-      if (auto q = same(in.get({n}), n)) out.add(*q);
+      if (auto q = renamed(in.get({n}), n)) out.add(*q);
     out.add(ParamList::make_float("coneangle", {float(in.num({"coneangle"}).value_or(30))}, l.loc));
     out.add(ParamList::make_float("conedeltaangle", {float(in.num({"conedeltaangle"}).value_or(5))}, l.loc));
   } else if (t == "distant") {
     colour("L", {1, 1, 1});
     for (const char* n : {"from", "to"})
-      if (auto q = same(in.get({n}), n)) out.add(*q);
+      if (auto q = renamed(in.get({n}), n)) out.add(*q);
   } else if (t == "infinite") {
     colour("L", {1, 1, 1});
-    if (auto m = same(in.get({"mapname"}), "mapname")) out.add(*m);
+    if (auto m = renamed(in.get({"mapname"}), "mapname")) out.add(*m);
     in.consume({"samples"});
   } else if (t == "goniometric" || t == "projection") {
     colour("I", {1, 1, 1});
     for (const char* n : {"mapname", "fov"})
-      if (auto q = same(in.get({n}), n)) out.add(*q);
+      if (auto q = renamed(in.get({n}), n)) out.add(*q);
   } else {
     d_.warning(Group::Unsupported, l.loc, t, fmt::format("light \"{}\" has no LuxRender equivalent: dropped", t));
     l.type.clear();
@@ -419,7 +411,7 @@ void Converter::area_light(AreaLight& a) {
   In in{a.params};
   ParamList out;
   const Scale sc = scale_of(in.get({"scale"}));
-  out.add(tinted(same(in.get({"L"}), "L").value_or(ParamList::make_typed(ParamType::Rgb, "L", {1, 1, 1}, a.loc)), sc));
+  out.add(tinted(renamed(in.get({"L"}), "L").value_or(ParamList::make_typed(ParamType::Rgb, "L", {1, 1, 1}, a.loc)), sc));
   if (sc.gain != 1) out.add(ParamList::make_float("gain", {sc.gain}, a.loc));
   // Without it LuxRender renormalizes every area light to 100 W x 17 lm/W (DESIGN.md §3).
   out.add(ParamList::make_float("power", {0}, a.loc));

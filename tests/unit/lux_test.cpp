@@ -320,3 +320,29 @@ WorldEnd
   auto back = lux(text);
   CHECK_MESSAGE(back->ok, back->diagnostics());
 }
+
+TEST_CASE("LuxRender -> pbrt: glass2 takes its index from its shapes' interior volume; metal2 from its fresnel texture") {
+  auto l = lux_as_pbrt(R"(MakeNamedVolume "water" "clear" "float fresnel" [1.33] "color absorption" [0 0 0]
+WorldBegin
+Texture "au" "fresnel" "preset" "string name" ["gold"]
+Texture "red" "fresnel" "fresnelcolor" "color Kr" [0.8 0.2 0.2]
+MakeNamedMaterial "g2" "string type" ["glass2"]
+MakeNamedMaterial "m1" "string type" ["metal2"] "texture fresnel" ["au"]
+MakeNamedMaterial "m2" "string type" ["metal2"] "texture fresnel" ["red"]
+NamedMaterial "g2"
+Interior "water"
+Shape "sphere"
+WorldEnd
+)");
+  const Scene& s = l->scene;
+  const Material& g = s.materials[s.find_material("g2")];
+  CHECK(g.type == "glass");
+  CHECK(g.params.get_float("index") == doctest::Approx(1.33));
+  const Material& m1 = s.materials[s.find_material("m1")];
+  CHECK(m1.type == "metal");
+  CHECK(m1.params.find("eta")->floats[2] == doctest::Approx(1.508));  // LuxRender's gold at 450 nm
+  const Material& m2 = s.materials[s.find_material("m2")];
+  const float k = m2.params.find("k")->floats[0];
+  CHECK(k * k / (4 + k * k) == doctest::Approx(0.8));  // the reflectance of eta 1, k at normal incidence
+  CHECK(s.media[0].params.find("sigma_s")->floats[0] == 0);
+}
