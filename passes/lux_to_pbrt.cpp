@@ -571,6 +571,27 @@ void Converter::material(Material& m) {
     d_.warning(Group::Approximated, m.loc, t, fmt::format("{} -> translucent (diffuse reflection Kr and transmission Kt)", t));
     for (const Param& q : m.params.items()) m.params.find(q.name);
     t = "translucent";
+  } else if (t == "velvet" || t == "cloth" || t == "scatter") {
+    // Fabrics and volume-like scattering with no pbrt-v3 counterpart: a diffuse surface of
+    // their colour (cloth: the mean of warp and weft).
+    if (t == "cloth") {
+      const Param* warp = in.get({"warp_Kd"});
+      const Param* weft = in.get({"weft_Kd"});
+      if (warp && weft && warp->type == ParamType::Rgb && weft->type == ParamType::Rgb && warp->floats.size() == 3 &&
+          weft->floats.size() == 3)
+        out.add(ParamList::make_typed(ParamType::Rgb, "Kd",
+                                      {(warp->floats[0] + weft->floats[0]) / 2, (warp->floats[1] + weft->floats[1]) / 2,
+                                       (warp->floats[2] + weft->floats[2]) / 2},
+                                      m.loc));
+      else
+        out.add(ParamList::make_typed(ParamType::Rgb, "Kd", {0.5f, 0.5f, 0.5f}, m.loc));
+    } else {
+      keep("Kd", "Kd", t == "velvet" ? std::initializer_list<float>{0.3f, 0.3f, 0.3f} : std::initializer_list<float>{0.9f, 0.9f, 0.9f});
+    }
+    d_.warning(Group::Approximated, m.loc, t,
+               fmt::format("{} -> matte of its colour (pbrt-v3 has no {} model)", t, t == "scatter" ? "surface-scattering" : "fabric"));
+    for (const Param& q : m.params.items()) m.params.find(q.name);
+    t = "matte";
   } else if (t == "doubleside" || t == "layered") {
     const char* first = t == "doubleside" ? "frontnamedmaterial" : "namedmaterial1";
     auto name = in.str({first});
