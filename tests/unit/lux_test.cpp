@@ -146,6 +146,13 @@ std::unique_ptr<Parsed> lux_as_pbrt(const std::string& text) {
   lux_to_pbrt(ctx);
   return l;
 }
+std::unique_ptr<Parsed> lux_as_pbrt_file(const std::string& path) {
+  auto l = parse_pbrt_file(path, Dialect::Lux);
+  REQUIRE_MESSAGE(l->ok, l->diagnostics());
+  PassContext ctx{l->scene, l->diags};
+  lux_to_pbrt(ctx);
+  return l;
+}
 }  // namespace
 
 TEST_CASE("LuxRender -> pbrt: area light power and efficacy, power 0, point L as I, gain as scale") {
@@ -345,4 +352,41 @@ WorldEnd
   const float k = m2.params.find("k")->floats[0];
   CHECK(k * k / (4 + k * k) == doctest::Approx(0.8));  // the reflectance of eta 1, k at normal incidence
   CHECK(s.media[0].params.find("sigma_s")->floats[0] == 0);
+}
+
+TEST_CASE("oracle: Bitterli's LuxRender scenes converted to pbrt-v3 have the camera of his pbrt files") {
+  const std::string root = shared_corpus_dir();
+  if (root.empty()) {
+    MESSAGE("../shared/corpus is absent: skipped");
+    return;
+  }
+  const fs::path dir = fs::path(root) / "bitterli-pbr_scene_converter";
+  double worst = 0;
+  size_t pairs = 0;
+  for (const char* scene : {"teapot", "veach-mis", "veach-bidir", "classroom"}) {
+    CAPTURE(scene);
+    const fs::path lxs = dir / "src" / (std::string(scene) + ".lxs"), pbrt = dir / "test_files" / "pbrt" / (std::string(scene) + ".pbrt");
+    if (!fs::exists(lxs) || !fs::exists(pbrt)) continue;
+    auto l = lux_as_pbrt_file(lxs.string());
+    auto p = parse_pbrt_file(pbrt.string(), Dialect::PbrtV3);
+    REQUIRE(p->ok);
+    // World -> camera, entry by entry (his files print 6 significant digits).
+    const Mat4 a = l->scene.render.camera->camera_to_world.start.inverse(), b = p->scene.render.camera->camera_to_world.start.inverse();
+    const double err = (a - b).cwiseAbs().maxCoeff();
+    CHECK(err < 1e-4);
+    // The fov: LuxRender's, like pbrt's, spans the shorter image axis (DESIGN.md §3), so it
+    // carries over as it is. His LuxRender files are not his pbrt files here: where the
+    // image is wide, his exporter scaled the fov by H/W linearly (teapot: 35 x 9/16 =
+    // 19.6875) instead of through the tangent (20.114 in his pbrt and Mitsuba files), so
+    // they see 2 to 6 % less. Known difference: not ours.
+    const float ours = l->scene.render.camera->params.float_or("fov", 90);
+    auto raw = parse_pbrt_file(lxs.string(), Dialect::Lux);
+    CHECK(ours == raw->scene.render.camera->params.float_or("fov", 90));
+    const float his_pbrt = p->scene.render.camera->params.float_or("fov", 90);
+    CHECK(std::abs(ours - his_pbrt) / his_pbrt < 0.07);
+    worst = std::max(worst, err);
+    ++pairs;
+  }
+  MESSAGE("[oracle] " << pairs << " Bitterli LuxRender/pbrt pairs: largest camera matrix error " << worst);
+  CHECK(pairs == 4);
 }
