@@ -79,6 +79,7 @@ add_library(scenec_passes STATIC
   passes/sun_position.cpp
   passes/lux_to_pbrt.cpp
   passes/pbrt_to_lux.cpp
+  passes/plan_asset_copies.cpp
   passes/pbrt_to_mitsuba.cpp
   passes/plan_mitsuba_meshes.cpp
   passes/check_asset_paths.cpp

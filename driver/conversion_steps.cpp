@@ -1,5 +1,8 @@
 #include "driver/conversion_steps.hpp"
 
+#include <fstream>
+#include <iterator>
+
 #include <memory>
 
 #include <fmt/format.h>
@@ -12,6 +15,7 @@
 #include "passes/legalize_pbrt.hpp"
 #include "passes/check_mitsuba_params.hpp"
 #include "passes/lux_to_pbrt.hpp"
+#include "passes/plan_asset_copies.hpp"
 #include "passes/pbrt_to_lux.hpp"
 #include "passes/mitsuba_to_pbrt.hpp"
 #include "passes/mitsuba_plugins.hpp"
@@ -103,7 +107,11 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
     pm.add("pbrt-to-lux", pbrt_to_lux);
     pm.add("check-lux-output", check_and_drop_unread_params);  // nothing LuxRender does not read is written
   }
-  if (writing && !o.output.empty()) {
+  if (writing && !o.output.empty() && o.assets == "copy") {
+    pm.add("plan-asset-copies", [in = input.parent_path(), out = out_path.parent_path()](PassContext& c) {
+      plan_asset_copies(c, in, out);
+    });
+  } else if (writing && !o.output.empty()) {
     pm.add("check-relative-asset-paths", [in = input.parent_path(), out = out_path.parent_path()](PassContext& c) {
       check_relative_asset_paths(c, in, out);
     });
@@ -131,6 +139,26 @@ bool write_mesh_assets(const Scene& scene, const fs::path& out_dir, std::vector<
     if (!sink->open(p.string(), err)) return (err = p.string() + ": " + err, false);
     write_ply(m, *sink);
     if (!sink->close(err)) return (err = p.string() + ": " + err, false);
+    files.push_back(std::move(sink));
+  }
+  return true;
+}
+
+bool copy_assets(const Scene& scene, const SourceManager& sm, const fs::path& out_dir,
+                 std::vector<std::unique_ptr<OutputSink>>& files, std::string& err) {
+  std::error_code ec;
+  for (const Scene::AssetCopy& a : scene.asset_copies) {
+    const fs::path to = out_dir / a.to;
+    if (fs::equivalent(a.from, to, ec)) continue;  // already there
+    if (is_an_input(sm, to)) return (err = to.string() + " is an input of this conversion", false);
+    std::ifstream in(a.from, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (!in.good() && !in.eof()) return (err = a.from + ": cannot be read", false);
+    fs::create_directories(to.parent_path(), ec);
+    auto sink = std::make_unique<OutputSink>();
+    if (!sink->open(to.string(), err)) return (err = to.string() + ": " + err, false);
+    sink->write(bytes);
+    if (!sink->close(err)) return (err = to.string() + ": " + err, false);
     files.push_back(std::move(sink));
   }
   return true;

@@ -21,6 +21,9 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
 
 // Writes the meshes passes moved into files (Scene::mesh_assets) under temporary names;
 // the sinks go to `files`, to be published with the scene.
+// The asset plan's copies (Scene::asset_copies), each written under a temporary name.
+bool copy_assets(const Scene& scene, const SourceManager& sm, const std::filesystem::path& out_dir,
+                 std::vector<std::unique_ptr<OutputSink>>& files, std::string& err);
 bool write_mesh_assets(const Scene& scene, const std::filesystem::path& out_dir,
                        std::vector<std::unique_ptr<OutputSink>>& files, std::string& error);
 

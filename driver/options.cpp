@@ -85,6 +85,10 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
   app.add_option("--mesh-format", o.mesh_format,
                  "keep: meshes as in the source; ply: inline triangle meshes to binary PLY files next to the output")
       ->check(CLI::IsMember({"keep", "ply"}));
+  app.add_option("--assets", o.assets,
+                 "reference: referenced images and meshes stay where they are (default); copy: they are copied next to "
+                 "the output, references rewritten where needed")
+      ->check(CLI::IsMember({"reference", "copy"}));
   app.add_option("--includes", o.includes,
                  "flatten: one output file (default); keep: each included file rewritten as its own file; split (--to lux): "
                  "LuxRender's .lxs + .lxm (textures, materials) + .lxo (lights, geometry)")
@@ -146,6 +150,10 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
       std::cerr << "scenec: error: no target: give --to (" << kFormats << ")\n";
       return kExitUsage;
     }
+  }
+  if (o.assets == "copy" && o.output.empty() && !o.lint && !o.emit_ir) {
+    std::cerr << "scenec: error: --assets=copy needs -o: the files are copied next to the output\n";
+    return kExitUsage;
   }
   if (o.includes == "split" && o.to != Format::Lux) {
     std::cerr << "scenec: error: --includes=split is LuxRender's .lxs/.lxm/.lxo layout: it needs --to lux\n";

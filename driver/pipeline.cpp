@@ -157,7 +157,8 @@ int Run::whole_scene(bool mitsuba_in) {
     // every one was written (a failed run leaves nothing behind).
     std::vector<std::unique_ptr<OutputSink>> files;
     std::string err;
-    bool ok = timer_.time("write-meshes", [&] { return write_mesh_assets(scene, out_path_.parent_path(), files, err); });
+    bool ok = timer_.time("write-meshes", [&] { return write_mesh_assets(scene, out_path_.parent_path(), files, err); }) &&
+              timer_.time("copy-assets", [&] { return copy_assets(scene, sm, out_path_.parent_path(), files, err); });
     if (!ok) return io_fail(o_.output, err);
     OutputSink out;
     if (!out.open(o_.output.empty() ? "-" : o_.output, err)) return io_fail(o_.output, err);
@@ -234,7 +235,7 @@ int run_pipeline(const Options& o) {
   std::error_code ec;
   const bool writes_one_file = o.to && !o.output.empty() && o.output != "-" && o.includes == "flatten" &&
                                !fs::equivalent(o.input, o.output, ec);  // that refusal is the whole-scene path's
-  const bool stream = is_pbrt(*src) && !mitsuba_out && !lux_out && !o.emit_ir && o.stream_window > 0 && (o.lint || writes_one_file);
+  const bool stream = is_pbrt(*src) && !mitsuba_out && !lux_out && o.assets != "copy" && !o.emit_ir && o.stream_window > 0 && (o.lint || writes_one_file);
   if (stream)
     if (auto code = Run(o, *src, true).go()) return *code;
   return *Run(o, *src, false).go();

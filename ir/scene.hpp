@@ -137,6 +137,13 @@ struct Scene {
   std::vector<Instance> instances;
   std::vector<EntityRef> order;
   std::vector<MeshAsset> mesh_assets;
+  // Files the scene references that the asset plan copies next to the output (issue #5):
+  // `from` as found, `to` relative to the output scene's folder (what the scene now says).
+  struct AssetCopy {
+    std::string from, to;
+    SourceLoc loc;
+  };
+  std::vector<AssetCopy> asset_copies;
   std::vector<IncludeOutput> include_outputs;  // empty: print one flattened file
   // Mitsuba's <path>: folders searched for relative file names before the referring
   // file's own folder, the latest first (absolute paths).

@@ -71,6 +71,19 @@ WorldEnd
 ' >"$tmp/bad.lxs"
 check lux-bad-escape 1 "$scenec" "$tmp/bad.lxs" --to lux -o "$tmp/u.lxs"
 contains lux-bad-escape "bad.lxs:2:"
+# --assets=copy: referenced files next to the output (same relative path inside the input's
+# folder, assets/ otherwise, the reference rewritten), nothing written when the run fails.
+mkdir -p "$tmp/ain/textures" "$tmp/aout"
+printf 'PNG' >"$tmp/ain/textures/red.png"
+printf 'PNG2' >"$tmp/shared.png"
+printf 'WorldBegin\nTexture "t" "spectrum" "imagemap" "string filename" "textures/red.png"\nTexture "u" "spectrum" "imagemap" "string filename" "../shared.png"\nTexture "w" "spectrum" "imagemap" "string filename" "missing.png"\nMaterial "matte" "texture Kd" "t"\nShape "sphere"\n' >"$tmp/ain/s.pbrt"
+check assets-copy 0 "$scenec" "$tmp/ain/s.pbrt" --to pbrt-v4 -o "$tmp/aout/s.pbrt" --assets=copy
+cmp -s "$tmp/ain/textures/red.png" "$tmp/aout/textures/red.png" && cmp -s "$tmp/shared.png" "$tmp/aout/assets/shared.png" &&
+  grep -q '"assets/shared.png"' "$tmp/aout/s.pbrt" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: --assets=copy did not copy or rewrite"; }
+contains assets-missing '"missing.png" is not a file here'
+check assets-copy-mitsuba 0 "$scenec" "$tmp/ain/s.pbrt" --to mitsuba-3 -o "$tmp/aout/m/s.xml" --assets=copy
+[ -s "$tmp/aout/m/textures/red.png" ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: --assets=copy to Mitsuba"; }
+check assets-needs-o 2 "$scenec" "$tmp/ain/s.pbrt" --to pbrt-v4 --assets=copy
 check mitsuba-needs-o 2 "$scenec" "$scene" --to mitsuba-3
 contains mitsuba-needs-o "needs -o"
 cp "$scene" "$tmp/in.pbrt"
