@@ -80,6 +80,7 @@ add_library(scenec_passes STATIC
   passes/lux_to_pbrt.cpp
   passes/pbrt_to_lux.cpp
   passes/plan_asset_copies.cpp
+  passes/inline_ply_meshes.cpp
   passes/pbrt_to_mitsuba.cpp
   passes/plan_mitsuba_meshes.cpp
   passes/check_asset_paths.cpp

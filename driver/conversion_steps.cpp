@@ -15,6 +15,7 @@
 #include "passes/legalize_pbrt.hpp"
 #include "passes/check_mitsuba_params.hpp"
 #include "passes/lux_to_pbrt.hpp"
+#include "passes/inline_ply_meshes.hpp"
 #include "passes/plan_asset_copies.hpp"
 #include "passes/pbrt_to_lux.hpp"
 #include "passes/mitsuba_to_pbrt.hpp"
@@ -33,6 +34,25 @@ namespace fs = std::filesystem;
 void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, Dialect source, SourceManager& sm,
                            const fs::path& input, const fs::path& out_path) {
   const bool writing = !o.lint && !o.emit_ir;
+  // PLY meshes inlined first, in the source's vocabulary (pbrt's and LuxRender's "plymesh").
+  if (o.mesh_format == "inline" && mitsuba_in) {
+    pm.add("inline-ply-meshes", [](PassContext& c) {
+      c.diags.warning(Group::Unsupported, {}, "mesh-format",
+                      "--mesh-format=inline: a Mitsuba scene's meshes are written as PLY files (inlining them is not done yet)");
+    });
+  } else if (o.mesh_format == "inline") {
+    pm.add("inline-ply-meshes", [dir = input.parent_path()](PassContext& c) {
+      inline_ply_meshes(c, dir, [](const std::string& path, MeshAsset& m, std::string& err) {
+        PlyMesh mesh;
+        if (!read_ply(path, mesh, err)) return false;
+        m.P = std::move(mesh.P);
+        m.N = std::move(mesh.N);
+        m.uv = std::move(mesh.uv);
+        m.indices = std::move(mesh.indices);
+        return true;
+      });
+    });
+  }
   // LuxRender to another format: first in pbrt-v3's vocabulary (LuxRender grew out of
   // pbrt), then on as a pbrt-v3 scene.
   if (source == Dialect::Lux && o.to && o.to != Format::Lux) {

@@ -83,8 +83,9 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
   app.add_flag("-v,--verbose", o.verbose, "print notes too");
   app.add_option("-j,--threads", o.threads, "threads for formatting large arrays (default 2)");
   app.add_option("--mesh-format", o.mesh_format,
-                 "keep: meshes as in the source; ply: inline triangle meshes to binary PLY files next to the output")
-      ->check(CLI::IsMember({"keep", "ply"}));
+                 "keep: meshes as in the source; ply: inline triangle meshes to binary PLY files next to the output; "
+                 "inline: PLY meshes into the scene text (pbrt and LuxRender)")
+      ->check(CLI::IsMember({"keep", "ply", "inline"}));
   app.add_option("--assets", o.assets,
                  "reference: referenced images and meshes stay where they are (default); copy: they are copied next to "
                  "the output, references rewritten where needed")
@@ -161,6 +162,10 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
   }
   if (o.includes != "flatten" && o.output.empty() && !o.lint && !o.emit_ir) {
     std::cerr << "scenec: error: --includes=keep needs -o: the included files go next to the output\n";
+    return kExitUsage;
+  }
+  if (o.mesh_format == "inline" && (o.to == Format::Mitsuba || o.to == Format::Mitsuba06 || o.to == Format::Mitsuba3)) {
+    std::cerr << "scenec: error: --mesh-format=inline: Mitsuba has no inline meshes\n";
     return kExitUsage;
   }
   if (o.mesh_format == "ply" && o.output.empty() && !o.lint) {

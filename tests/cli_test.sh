@@ -84,6 +84,18 @@ contains assets-missing '"missing.png" is not a file here'
 check assets-copy-mitsuba 0 "$scenec" "$tmp/ain/s.pbrt" --to mitsuba-3 -o "$tmp/aout/m/s.xml" --assets=copy
 [ -s "$tmp/aout/m/textures/red.png" ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: --assets=copy to Mitsuba"; }
 check assets-needs-o 2 "$scenec" "$tmp/ain/s.pbrt" --to pbrt-v4 --assets=copy
+# --mesh-format=inline undoes --mesh-format=ply: the same IR as converting the original.
+mkdir -p "$tmp/inl"
+check mesh-to-ply 0 "$scenec" "$scene" --to pbrt-v4 -o "$tmp/inl/a.pbrt" --mesh-format=ply --ply-min-triangles 0
+check mesh-inline 0 "$scenec" "$tmp/inl/a.pbrt" --to pbrt-v4 -o "$tmp/inl/b.pbrt" --mesh-format=inline
+if ! grep -q plymesh "$tmp/inl/b.pbrt" && "$scenec" "$tmp/inl/b.pbrt" --emit-ir --ir-canonical --ir-no-locations >"$tmp/inl/b.ir" &&
+  "$scenec" "$tmp/a.pbrt" --emit-ir --ir-canonical --ir-no-locations >"$tmp/inl/c.ir" && cmp -s "$tmp/inl/b.ir" "$tmp/inl/c.ir"; then
+  pass=$((pass + 1))
+else
+  fail=$((fail + 1)); echo "FAIL: --mesh-format=inline did not give back the inline meshes"
+fi
+check mesh-inline-lux 0 "$scenec" "$tmp/inl/a.pbrt" --to lux -o "$tmp/inl/b.lxs" --mesh-format=inline
+check mesh-inline-mitsuba 2 "$scenec" "$tmp/inl/a.pbrt" --to mitsuba-3 -o "$tmp/inl/b.xml" --mesh-format=inline
 check mitsuba-needs-o 2 "$scenec" "$scene" --to mitsuba-3
 contains mitsuba-needs-o "needs -o"
 cp "$scene" "$tmp/in.pbrt"
