@@ -48,6 +48,22 @@ constexpr Source kSources[] = {{Dialect::PbrtV3, "pbrt-v3"},      {Dialect::Pbrt
                                {Dialect::Mitsuba3, "Mitsuba 3"}, {Dialect::Lux, "LuxRender"}};
 constexpr Dialect kTargets[] = {Dialect::PbrtV3, Dialect::PbrtV4, Dialect::Mitsuba06, Dialect::Mitsuba3, Dialect::Lux};
 
+// A table's head for a source: its title, the row columns, one column per target.
+std::string table_head(const std::string& heading, std::string_view rows, size_t row_columns,
+                       const std::vector<Dialect>& ts) {
+  std::string out = fmt::format("\n{}\n\n| {} |", heading, rows);
+  for (Dialect t : ts) out += fmt::format(" {} |", dialect_name(t));
+  out += "\n|";
+  for (size_t i = 0; i < row_columns + ts.size(); ++i) out += "---|";
+  return out + "\n";
+}
+
+std::string_view cell(char mark) { return mark == 'y' ? " ✓ |" : mark == '~' ? " ≈ |" : " ✗ |"; }
+
+std::string notes_block(const std::string& notes) {
+  return notes.empty() ? std::string() : "\n<details><summary>notes</summary>\n\n" + notes + "\n</details>\n";
+}
+
 // The target columns for a source: every other format.
 std::vector<Dialect> targets_for(Dialect source) {
   std::vector<Dialect> ts;
@@ -266,11 +282,7 @@ std::string support_parameters_markdown() {
   const SourceLoc plugin_at{0, 1}, param_at{0, 2};
   for (const Source& src : kSources) {
     const std::vector<Dialect> ts = targets_for(src.dialect);
-    out += fmt::format("\n## From {}\n\n| kind | plugin | parameter |", src.title);
-    for (Dialect t : ts) out += fmt::format(" {} |", dialect_name(t));
-    out += "\n|---|---|---|";
-    for (size_t i = 0; i < ts.size(); ++i) out += "---|";
-    out += "\n";
+    out += table_head(fmt::format("## From {}", src.title), "kind | plugin | parameter", 3, ts);
     std::string notes;
     for (PluginCategory c : categories(src.dialect)) {
       const std::string kind = is_mitsuba(src.dialect) ? std::string(mitsuba_tag(c)) : std::string(category_name(c));
@@ -300,14 +312,14 @@ std::string support_parameters_markdown() {
                 v = {'n', x.message};
               }
             }
-            out += v.mark == 'y' ? " ✓ |" : v.mark == '~' ? " ≈ |" : " ✗ |";
+            out += cell(v.mark);
             if (v.mark != 'y') notes += fmt::format("- {} `{}` `{}` → {}: {}\n", kind, type, sp.name, dialect_name(ts[i]), v.message);
           }
           out += "\n";
         }
       }
     }
-    if (!notes.empty()) out += "\n<details><summary>notes</summary>\n\n" + notes + "\n</details>\n";
+    out += notes_block(notes);
   }
   return out;
 }
@@ -319,12 +331,8 @@ std::string support_table_markdown() {
       "≈ approximated (how: the note), ✗ not carried (why: the note). Parameters the mapping does not use are "
       "reported one by one when a scene has them.\n";
   for (const Source& src : kSources) {
-    out += fmt::format("\n#### From {}\n\n| kind | plugin |", src.title);
     const std::vector<Dialect> ts = targets_for(src.dialect);
-    for (Dialect t : ts) out += fmt::format(" {} |", dialect_name(t));
-    out += "\n|---|---|";
-    for (size_t i = 0; i < ts.size(); ++i) out += "---|";
-    out += "\n";
+    out += table_head(fmt::format("#### From {}", src.title), "kind | plugin", 2, ts);
     std::string notes;
     for (PluginCategory c : categories(src.dialect)) {
       const std::string kind = is_mitsuba(src.dialect) ? std::string(mitsuba_tag(c)) : std::string(category_name(c));
@@ -332,14 +340,14 @@ std::string support_table_markdown() {
         out += fmt::format("| {} | `{}` |", c == PluginCategory::AreaLight && is_mitsuba(src.dialect) ? "emitter (on a shape)" : kind, type);
         for (Dialect t : ts) {
           Verdict v = convert(src.dialect, t, c, type);
-          out += v.mark == 'y' ? " ✓ |" : v.mark == '~' ? " ≈ |" : " ✗ |";
+          out += cell(v.mark);
           if (v.mark != 'y')
             notes += fmt::format("- {} `{}` → {}: {}\n", kind, type, dialect_name(t), v.message);
         }
         out += "\n";
       }
     }
-    if (!notes.empty()) out += "\n<details><summary>notes</summary>\n\n" + notes + "\n</details>\n";
+    out += notes_block(notes);
   }
   return out;
 }

@@ -33,23 +33,23 @@ class Converter {
 
  private:
   // A light's L given by a texture (LuxRender allows it; pbrt's lights take spectra): a
-  // constant texture's value, else white, reported.
-  const Param* light_spectrum(const Param* L, const Plugin& light) {
-    if (!L || L->type != ParamType::Texture || L->strings.empty()) return L;
+  // constant texture's value, else nothing (white), reported.
+  std::optional<Param> light_spectrum(const Param* L, const Plugin& light) {
+    if (!L) return std::nullopt;
+    if (L->type != ParamType::Texture || L->strings.empty()) return *L;
     const uint32_t t = s_.find_texture(L->strings[0]);
     if (t != kNone && s_.textures[t].type == "constant")
       if (const Param* v = s_.textures[t].params.find("value"); v && !v->floats.empty()) {
-        held_ = *v;
-        if (held_.floats.size() == 1) held_.floats = {v->floats[0], v->floats[0], v->floats[0]};
-        held_.type = ParamType::Rgb;
-        return &held_;
+        Param c = *v;
+        if (c.floats.size() == 1) c.floats = {v->floats[0], v->floats[0], v->floats[0]};
+        c.type = ParamType::Rgb;
+        return c;
       }
     d_.warning(Group::Approximated, L->loc, "L",
-               fmt::format("{} \"{}\" emits the texture \"{}\": pbrt's lights take a spectrum; white is used",
-                           light.type, "L", L->strings[0]));
-    return nullptr;
+               fmt::format("{} \"L\" emits the texture \"{}\": pbrt's lights take a spectrum; white is used", light.type,
+                           L->strings[0]));
+    return std::nullopt;
   }
-  Param held_;
   // glass2's index of refraction is its interior volume's "fresnel": per glass2 material,
   // the one its shapes' interiors give.
   std::map<uint32_t, double> glass2_index_;
@@ -204,7 +204,7 @@ void Converter::integrator() {
   } else {
     d_.warning(Group::Approximated, p.loc, t, fmt::format("integrator \"{}\" -> path: the same image, other noise", t));
     out.add(ParamList::make_int("maxdepth", {int32_t(in.num({"maxdepth", "maxeyedepth"}).value_or(16))}, p.loc));
-    for (const Param& q : p.params.items()) p.params.find(q.name);  // its settings are its own
+    in.consume_all();  // its settings are its own
     t = "path";
   }
   if (t == "path" && media) t = "volpath";  // pbrt's path ignores media, LuxRender's volume integrator does not
@@ -264,7 +264,7 @@ void Converter::texture(Texture& t) {
   } else if (t.type == "constant" || t.type == "scale" || t.type == "mix" || t.type == "bilerp" || t.type == "dots" ||
              t.type == "fbm" || t.type == "wrinkled" || t.type == "windy" || t.type == "marble" || t.type == "uv") {
     // pbrt-v1's textures, kept by both renderers with the same parameters.
-    for (const Param& q : t.params.items()) t.params.find(q.name);
+    in.consume_all();
   } else {
     d_.warning(Group::Unsupported, t.loc, t.type,
                fmt::format("texture \"{}\" has no pbrt equivalent: the constant 0.5 is used", t.type));
@@ -400,7 +400,7 @@ void Converter::shape(Shape& sh) {
   }
   if (sh.type == "sphere" || sh.type == "disk" || sh.type == "cylinder" || sh.type == "cone" || sh.type == "paraboloid" ||
       sh.type == "hyperboloid" || sh.type == "loopsubdiv" || sh.type == "nurbs" || sh.type == "heightfield") {
-    for (const Param& q : sh.params.items()) sh.params.find(q.name);  // pbrt-v1's shapes, the same in pbrt-v3
+    in.consume_all();  // pbrt-v1's shapes, the same in pbrt-v3
     return;
   }
   d_.warning(Group::Unsupported, sh.loc, sh.type, fmt::format("shape \"{}\" has no pbrt equivalent: dropped", sh.type));
@@ -560,7 +560,7 @@ void Converter::material(Material& m) {
     } else {
       d_.warning(Group::Approximated, m.loc, t, fmt::format("{} -> pbrt-v3 metal (copper's eta and k; its own look is not modelled)", t));
       roughness(0.1);
-      for (const Param& q : m.params.items()) m.params.find(q.name);
+      in.consume_all();
       t = "metal";
     }
   } else if (t == "mattetranslucent" || t == "glossytranslucent") {
@@ -569,7 +569,7 @@ void Converter::material(Material& m) {
     out.add(ParamList::make_typed(ParamType::Rgb, "Kd", {1, 1, 1}, m.loc));
     out.add(ParamList::make_typed(ParamType::Rgb, "Ks", {0, 0, 0}, m.loc));
     d_.warning(Group::Approximated, m.loc, t, fmt::format("{} -> translucent (diffuse reflection Kr and transmission Kt)", t));
-    for (const Param& q : m.params.items()) m.params.find(q.name);
+    in.consume_all();
     t = "translucent";
   } else if (t == "velvet" || t == "cloth" || t == "scatter") {
     // Fabrics and volume-like scattering with no pbrt-v3 counterpart: a diffuse surface of
@@ -590,13 +590,13 @@ void Converter::material(Material& m) {
     }
     d_.warning(Group::Approximated, m.loc, t,
                fmt::format("{} -> matte of its colour (pbrt-v3 has no {} model)", t, t == "scatter" ? "surface-scattering" : "fabric"));
-    for (const Param& q : m.params.items()) m.params.find(q.name);
+    in.consume_all();
     t = "matte";
   } else if (t == "doubleside" || t == "layered") {
     const char* first = t == "doubleside" ? "frontnamedmaterial" : "namedmaterial1";
     auto name = in.str({first});
     d_.warning(Group::Approximated, m.loc, t, fmt::format("{} -> its first material only", t));
-    for (const Param& q : m.params.items()) m.params.find(q.name);
+    in.consume_all();
     if (name) {
       // A named alias of that material: the shapes keep referring to this name.
       const uint32_t i = s_.find_material(*name);
@@ -611,7 +611,7 @@ void Converter::material(Material& m) {
     t = "matte";
   } else {
     d_.warning(Group::Unsupported, m.loc, t, fmt::format("material \"{}\" has no pbrt equivalent yet: matte 0.5", t));
-    for (const Param& q : m.params.items()) m.params.find(q.name);
+    in.consume_all();
     t = "matte";
   }
   report_unused(m, d_, "material");
@@ -623,7 +623,8 @@ void Converter::light(Light& l) {
   In in{l.params};
   ParamList out;
   std::string t = l.type;
-  const Param* L = light_spectrum(in.get({"L"}), l);
+  const std::optional<Param> Lv = light_spectrum(in.get({"L"}), l);
+  const Param* L = Lv ? &*Lv : nullptr;
   double gain = in.num({"gain"}).value_or(1);
   in.consume({"importance", "nsamples"});  // sampling effort: the noise, not the image
   // power (W) and efficacy (lm/W) renormalize a point or spot light when both are given
@@ -708,7 +709,8 @@ void Converter::light(Light& l) {
 void Converter::area_light(AreaLight& a, const Shape& sh) {
   In in{a.params};
   ParamList out;
-  const Param* L = light_spectrum(in.get({"L"}), a);
+  const std::optional<Param> Lv = light_spectrum(in.get({"L"}), a);
+  const Param* L = Lv ? &*Lv : nullptr;
   double gain = in.num({"gain"}).value_or(1);
   const double power = in.num({"power"}).value_or(100), efficacy = in.num({"efficacy"}).value_or(17);
   if (power > 0 && efficacy > 0) {

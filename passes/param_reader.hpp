@@ -22,6 +22,11 @@ struct ParamReader {
   void consume(std::initializer_list<std::string_view> names) const {
     for (auto n : names) p.find(n);
   }
+  // Marks every parameter as handled: the plugin is carried over whole, or replaced whole
+  // (with its own diagnostic).
+  void consume_all() const {
+    for (const Param& q : p.items()) p.find(q.name);  // by name: a repeated one stays unread, as before
+  }
   std::optional<double> num(std::initializer_list<std::string_view> names) const {
     const Param* q = get(names);
     if (!q) return std::nullopt;

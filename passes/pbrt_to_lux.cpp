@@ -144,7 +144,7 @@ void Converter::options() {
       in.consume({"strategy"});
     } else {
       d_.warning(Group::Approximated, p.loc, t, fmt::format("integrator \"{}\" -> path: the same image, other noise", t));
-      for (const Param& q : p.params.items()) p.params.find(q.name);
+      in.consume_all();
       out.add(ParamList::make_int("maxdepth", {depth}, p.loc));
       t = "path";
     }
@@ -208,7 +208,7 @@ void Converter::texture(Texture& t) {
   } else if (t.type == "checkerboard" || t.type == "constant" || t.type == "scale" || t.type == "mix" || t.type == "bilerp" ||
              t.type == "dots" || t.type == "fbm" || t.type == "wrinkled" || t.type == "windy" || t.type == "marble" ||
              t.type == "uv") {
-    for (const Param& q : t.params.items()) t.params.find(q.name);  // pbrt-v1's textures, the same in LuxRender
+    in.consume_all();  // pbrt-v1's textures, the same in LuxRender
     return;
   } else {
     d_.warning(Group::Unsupported, t.loc, t.type, fmt::format("texture \"{}\" has no LuxRender equivalent: the constant 0.5", t.type));
@@ -334,7 +334,7 @@ void Converter::material(Material& m) {
     t = "null";
   } else {
     d_.warning(Group::Unsupported, m.loc, t, fmt::format("material \"{}\" has no LuxRender equivalent yet: matte 0.5", t));
-    for (const Param& q : m.params.items()) m.params.find(q.name);
+    in.consume_all();
     out = ParamList();
     out.add(ParamList::make_typed(ParamType::Rgb, "Kd", {0.5f, 0.5f, 0.5f}, m.loc));
     t = "matte";
@@ -447,7 +447,7 @@ void Converter::shape(Shape& sh) {
     in.consume({"alpha", "displacement", "edgelength"});
   } else if (sh.type == "sphere" || sh.type == "disk" || sh.type == "cylinder" || sh.type == "cone" || sh.type == "paraboloid" ||
              sh.type == "hyperboloid" || sh.type == "loopsubdiv" || sh.type == "nurbs" || sh.type == "heightfield") {
-    for (const Param& q : sh.params.items()) sh.params.find(q.name);
+    in.consume_all();
   } else {
     d_.warning(Group::Unsupported, sh.loc, sh.type, fmt::format("shape \"{}\" has no LuxRender equivalent: dropped", sh.type));
     sh.type.clear();

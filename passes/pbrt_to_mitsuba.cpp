@@ -607,6 +607,19 @@ void Converter::material(uint32_t index) {
   std::string wrapped = inner.name;
   s_.materials.push_back(std::move(inner));
   inner_of_[index] = uint32_t(s_.materials.size() - 1);
+  // A normal or bump map: a BSDF of that kind around the inner one, printed after it.
+  auto perturb = [&](const char* type, const char* suffix, Param map) {
+    Material w;
+    w.type = type;
+    w.name = name + suffix;
+    w.loc = loc;
+    w.params.add(std::move(map));
+    w.params.add(ParamList::make_ref("bsdf", wrapped, loc));
+    wrapped = w.name;
+    s_.materials.push_back(std::move(w));
+    bump_of_.resize(s_.materials.size(), kNone);
+    bump_of_[index] = uint32_t(s_.materials.size() - 1);
+  };
   if (!normal_file.empty()) {
     Texture map;
     map.type = "bitmap";
@@ -614,36 +627,16 @@ void Converter::material(uint32_t index) {
     map.loc = loc;
     map.params.add(ParamList::make_string("filename", {normal_file}, loc));
     map.params.add(ParamList::make_bool("raw", true, loc));
-    Mat4 flip = Mat4::Identity();
+    Mat4 flip = Mat4::Identity();  // read at (u, 1 - v), as pbrt-v4 reads normal maps
     flip(1, 1) = -1;
     flip(1, 3) = 1;
     map.params.add(make_matrix_param("to_uv", flip, loc));
     s_.textures.push_back(std::move(map));
-    Material nm;
-    nm.type = "normalmap";
-    nm.name = name + "_normalmapped";
-    nm.loc = loc;
-    nm.params.add(ParamList::make_texture("normalmap", name + "_normalmap", loc));
-    nm.params.add(ParamList::make_ref("bsdf", wrapped, loc));
-    wrapped = nm.name;
-    s_.materials.push_back(std::move(nm));
-    bump_of_.resize(s_.materials.size(), kNone);
-    bump_of_[index] = uint32_t(s_.materials.size() - 1);
-    texture_of_.resize(s_.materials.size(), kNone);
+    texture_of_.resize(std::max(texture_of_.size(), size_t(index) + 1), kNone);
     texture_of_[index] = uint32_t(s_.textures.size() - 1);
+    perturb("normalmap", "_normalmapped", ParamList::make_texture("normalmap", name + "_normalmap", loc));
   }
-  if (!bump_texture.empty()) {
-    Material bump;
-    bump.type = "bumpmap";
-    bump.name = name + "_bump";
-    bump.loc = loc;
-    bump.params.add(ParamList::make_texture("map", bump_texture, loc));
-    bump.params.add(ParamList::make_ref("bsdf", wrapped, loc));
-    wrapped = bump.name;
-    s_.materials.push_back(std::move(bump));
-    bump_of_.resize(s_.materials.size(), kNone);
-    bump_of_[index] = uint32_t(s_.materials.size() - 1);
-  }
+  if (!bump_texture.empty()) perturb("bumpmap", "_bump", ParamList::make_texture("map", bump_texture, loc));
   s_.materials[index].params.add(ParamList::make_ref("bsdf", wrapped, s_.materials[index].loc));
 }
 
