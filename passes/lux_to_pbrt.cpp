@@ -227,11 +227,14 @@ void Converter::texture(Texture& t) {
   // The mapping parameters (uv, spherical, cylindrical, planar; uscale... v1, v2) are pbrt-v3's.
   in.consume({"mapping", "uscale", "vscale", "udelta", "vdelta", "v1", "v2"});
   if (t.type == "imagemap") {
-    // gamma 2.2 (LuxRender's default) is the sRGB decode pbrt-v3 applies to 8-bit images.
-    const double gamma = in.num({"gamma"}).value_or(2.2);
+    // LuxRender raises the looked-up value to `gamma` (default 1: the file's values as they
+    // are, textures/imagemap.cpp); 2.2 is the sRGB decode pbrt-v3 applies. pbrt-v3's own
+    // default depends on the file's extension (on for .png and .tga), so it is always written.
+    const double gamma = in.num({"gamma"}).value_or(1.0);
     t.params.erase("gamma");
-    if (std::abs(gamma - 1) < 1e-6) t.params.add(ParamList::make_bool("gamma", false, t.loc));
-    else if (std::abs(gamma - 2.2) > 0.05)
+    t.params.add(ParamList::make_bool("gamma", std::abs(gamma - 1) >= 1e-6, t.loc));
+    t.params.find("gamma");  // written here: not an unused one
+    if (std::abs(gamma - 1) >= 1e-6 && std::abs(gamma - 2.2) > 0.05)
       d_.warning(Group::Approximated, t.loc, "gamma", fmt::format("image gamma {} -> the sRGB curve (pbrt-v3 has only it or linear)", gamma));
     if (auto g = in.num({"gain"})) {
       t.params.erase("gain");

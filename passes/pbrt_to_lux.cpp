@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "ir/image.hpp"
 #include "passes/param_reader.hpp"
 #include "passes/plugin_edit.hpp"
 #include "passes/plugin_walk.hpp"
@@ -164,8 +165,10 @@ void Converter::texture(Texture& t) {
   In in{t.params};
   in.consume({"mapping", "uscale", "vscale", "udelta", "vdelta", "v1", "v2"});
   if (t.type == "imagemap") {
-    // pbrt-v3 decodes 8-bit images with the sRGB curve unless "gamma" is false: LuxRender's 2.2.
-    const bool srgb = in.flag({"gamma"}).value_or(true);
+    // pbrt-v3 decodes with the sRGB curve when "gamma" is true, by default for .png and .tga
+    // files (textures/imagemap.cpp): LuxRender's 2.2. Its own default is 1 (as stored).
+    const ImageFormat f = image_format_from_name(in.str({"filename"}).value_or(""));
+    const bool srgb = in.flag({"gamma"}).value_or(f == ImageFormat::Png || f == ImageFormat::Tga);
     t.params.erase("gamma");
     t.params.add(ParamList::make_float("gamma", {srgb ? 2.2f : 1.f}, t.loc));
     t.params.find("gamma");  // written here: not an unused one
