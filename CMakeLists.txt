@@ -28,6 +28,10 @@ find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenEXR REQUIRED)
+# Debian's libstb-dev builds stb_image and stb_image_write into libstb.so.
+find_library(STB_LIBRARY stb REQUIRED)
+find_path(STB_INCLUDE_DIR stb/stb_image.h REQUIRED)
 
 # ir: the typed scene model, diagnostics, numbers, the IR printer. No format knowledge.
 add_library(scenec_ir STATIC
@@ -37,6 +41,7 @@ add_library(scenec_ir STATIC
   ir/scene.cpp
   ir/ir_printer.cpp
   ir/source_manager.cpp
+  ir/image.cpp
 )
 target_include_directories(scenec_ir PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(scenec_ir PUBLIC Eigen3::Eigen fmt::fmt ZLIB::ZLIB)
@@ -57,8 +62,9 @@ add_library(scenec_frontend STATIC
   frontend/mitsuba/xml_tree.cpp
   frontend/mitsuba/xml_values.cpp
   frontend/mitsuba/mitsuba_lower.cpp
+  frontend/image/image_reader.cpp
 )
-target_link_libraries(scenec_frontend PUBLIC scenec_ir taocpp::pegtl pugixml::pugixml)
+target_link_libraries(scenec_frontend PUBLIC scenec_ir taocpp::pegtl pugixml::pugixml PRIVATE OpenEXR::OpenEXR ${STB_LIBRARY})
 
 # passes: IR -> IR transformations, one job per file.
 add_library(scenec_passes STATIC
@@ -88,6 +94,7 @@ add_library(scenec_passes STATIC
   passes/plan_include_files.cpp
   passes/tessellate.cpp
   passes/photometry.cpp
+  passes/envmap_resample.cpp
 )
 target_link_libraries(scenec_passes PUBLIC scenec_ir)
 
@@ -97,8 +104,9 @@ add_library(scenec_backend STATIC
   backend/output_sink.cpp
   backend/mesh/ply_writer.cpp
   backend/mitsuba/mitsuba_writer.cpp
+  backend/image/image_writer.cpp
 )
-target_link_libraries(scenec_backend PUBLIC scenec_ir Threads::Threads)
+target_link_libraries(scenec_backend PUBLIC scenec_ir Threads::Threads PRIVATE OpenEXR::OpenEXR ${STB_LIBRARY})
 
 # driver: the command line.
 add_executable(scenec

@@ -26,6 +26,8 @@ add_executable(scenec_tests
   unit/oracle_test.cpp
   unit/pbrt_to_mitsuba_test.cpp
   unit/lux_test.cpp
+  unit/image_test.cpp
+  unit/envmap_test.cpp
 )
 target_link_libraries(scenec_tests PRIVATE scenec_test_support doctest::doctest)
 add_test(NAME unit COMMAND scenec_tests)

@@ -1,0 +1,28 @@
+// Reads the image files scenes reference (issue #5): OpenEXR through OpenEXR, PFM with our
+// own reader (a header and raw floats), and PNG, JPEG, TGA, BMP and Radiance HDR through
+// stb_image. The format is taken from the file's bytes, not its name. 8- and 16-bit files
+// keep their code values (Image::Encoding::Srgb); EXR, PFM and HDR are linear floats.
+#pragma once
+#include <string>
+#include <string_view>
+
+#include "ir/image.hpp"
+
+namespace scenec {
+
+// What a file's header says, without decoding its pixels.
+struct ImageInfo {
+  ImageFormat format = ImageFormat::Unknown;
+  int width = 0, height = 0, channels = 0;
+  Image::Precision precision = Image::Precision::U8;
+};
+
+// Largest image we decode, in pixels: a corrupt header must not make us allocate terabytes.
+inline constexpr long long kMaxImagePixels = 1LL << 28;
+
+bool read_image_info(const std::string& path, ImageInfo& info, std::string& err);
+bool read_image(const std::string& path, Image& out, std::string& err, ImageFormat* format = nullptr);
+// The same from bytes in memory (`name` only labels errors).
+bool decode_image(std::string_view bytes, std::string_view name, Image& out, std::string& err, ImageFormat* format = nullptr);
+
+}  // namespace scenec

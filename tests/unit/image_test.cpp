@@ -1,0 +1,193 @@
+// Image files (issue #5): every format we write reads back to the same values, 8-bit
+// files keep their code values (sRGB stays sRGB), float files stay linear, the format is
+// taken from the bytes, and broken files are errors, never crashes.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "backend/image/image_writer.hpp"
+#include "frontend/image/image_reader.hpp"
+
+using namespace scenec;
+
+namespace {
+
+Image pattern(int w, int h, int c, Image::Encoding e, Image::Precision p) {
+  Image im;
+  im.width = w;
+  im.height = h;
+  im.channels = c;
+  im.encoding = e;
+  im.precision = p;
+  im.pixels.resize(size_t(w * h * c));
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int k = 0; k < c; ++k) {
+        // Distinct per pixel and channel; 8-bit images get exact code values.
+        const int code = (x * 37 + y * 11 + k * 71) % 256;
+        im.at(x, y, k) = e == Image::Encoding::Srgb ? float(code) / 255.f : 0.001f + float(code) * 0.37f * float(y + 1);
+      }
+  return im;
+}
+
+double max_difference(const Image& a, const Image& b) {
+  double m = 0;
+  for (size_t i = 0; i < a.pixels.size(); ++i) m = std::max(m, double(std::abs(a.pixels[i] - b.pixels[i])));
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("8-bit formats keep their code values, channels and orientation") {
+  for (ImageFormat f : {ImageFormat::Png, ImageFormat::Tga, ImageFormat::Bmp})
+    for (int c : {1, 3, 4}) {
+      if (f == ImageFormat::Bmp && c != 3) continue;  // stb writes BMP as RGB(A) only
+      CAPTURE(image_format_name(f));
+      CAPTURE(c);
+      const Image in = pattern(7, 5, c, Image::Encoding::Srgb, Image::Precision::U8);
+      std::string bytes, err;
+      REQUIRE_MESSAGE(encode_image(in, f, bytes, err), err);
+      Image out;
+      ImageFormat seen;
+      REQUIRE_MESSAGE(decode_image(bytes, "mem", out, err, &seen), err);
+      CHECK(seen == f);
+      CHECK(out.width == 7);
+      CHECK(out.height == 5);
+      CHECK(out.channels == c);
+      CHECK(out.encoding == Image::Encoding::Srgb);
+      CHECK(out.precision == Image::Precision::U8);
+      CHECK(max_difference(in, out) == 0);
+    }
+}
+
+TEST_CASE("JPEG is lossy but keeps size, encoding and the picture") {
+  const Image in = pattern(16, 16, 3, Image::Encoding::Srgb, Image::Precision::U8);
+  std::string bytes, err;
+  REQUIRE(encode_image(in, ImageFormat::Jpeg, bytes, err));
+  Image out;
+  ImageFormat seen;
+  REQUIRE(decode_image(bytes, "mem", out, err, &seen));
+  CHECK(seen == ImageFormat::Jpeg);
+  CHECK(out.width == 16);
+  CHECK(out.encoding == Image::Encoding::Srgb);
+  double mean = 0;
+  for (size_t i = 0; i < in.pixels.size(); ++i) mean += std::abs(in.pixels[i] - out.pixels[i]);
+  CHECK(mean / double(in.pixels.size()) < 0.15);  // this pattern is all edges: JPEG's worst case
+}
+
+TEST_CASE("float formats keep linear values") {
+  SUBCASE("OpenEXR float and half, RGB(A) and Y") {
+    for (auto p : {Image::Precision::Float, Image::Precision::Half})
+      for (int c : {1, 3, 4}) {
+        const Image in = pattern(9, 4, c, Image::Encoding::Linear, p);
+        std::string bytes, err;
+        REQUIRE_MESSAGE(encode_image(in, ImageFormat::Exr, bytes, err), err);
+        Image out;
+        REQUIRE_MESSAGE(decode_image(bytes, "mem", out, err), err);
+        CHECK(out.channels == c);
+        CHECK(out.precision == p);
+        CHECK(out.encoding == Image::Encoding::Linear);
+        if (p == Image::Precision::Float)
+          CHECK(max_difference(in, out) == 0);
+        else
+          for (size_t i = 0; i < in.pixels.size(); ++i) CHECK(out.pixels[i] == doctest::Approx(in.pixels[i]).epsilon(1e-3));
+      }
+  }
+  SUBCASE("PFM: exact, rows stored bottom up") {
+    for (int c : {1, 3}) {
+      const Image in = pattern(6, 3, c, Image::Encoding::Linear, Image::Precision::Float);
+      std::string bytes, err;
+      REQUIRE(encode_image(in, ImageFormat::Pfm, bytes, err));
+      // The first stored float is the bottom-left pixel.
+      float first;
+      std::memcpy(&first, bytes.data() + bytes.size() - size_t(6 * 3 * c) * 4, 4);
+      CHECK(first == in.at(0, 2, 0));
+      Image out;
+      REQUIRE(decode_image(bytes, "mem", out, err));
+      CHECK(max_difference(in, out) == 0);
+    }
+  }
+  SUBCASE("Radiance HDR: RGBE keeps about 1% relative") {
+    const Image in = pattern(8, 8, 3, Image::Encoding::Linear, Image::Precision::Float);
+    std::string bytes, err;
+    REQUIRE(encode_image(in, ImageFormat::Hdr, bytes, err));
+    Image out;
+    ImageFormat seen;
+    REQUIRE(decode_image(bytes, "mem", out, err, &seen));
+    CHECK(seen == ImageFormat::Hdr);
+    CHECK(out.encoding == Image::Encoding::Linear);
+    for (size_t i = 0; i < in.pixels.size(); ++i) {
+      // RGBE shares one exponent per pixel: small channels next to a big one lose bits.
+      float big = 0;
+      for (int k = 0; k < 3; ++k) big = std::max(big, in.pixels[i / 3 * 3 + size_t(k)]);
+      CHECK(std::abs(out.pixels[i] - in.pixels[i]) <= 0.01f * big);
+    }
+  }
+}
+
+TEST_CASE("the writer refuses to re-encode silently") {
+  std::string bytes, err;
+  CHECK_FALSE(encode_image(pattern(2, 2, 3, Image::Encoding::Linear, Image::Precision::Float), ImageFormat::Png, bytes, err));
+  CHECK(err.find("linear") != std::string::npos);
+  CHECK_FALSE(encode_image(pattern(2, 2, 3, Image::Encoding::Srgb, Image::Precision::U8), ImageFormat::Exr, bytes, err));
+  CHECK_FALSE(encode_image(pattern(2, 2, 4, Image::Encoding::Linear, Image::Precision::Float), ImageFormat::Pfm, bytes, err));
+}
+
+TEST_CASE("linearizing decodes sRGB colour and leaves alpha") {
+  Image im = pattern(2, 1, 4, Image::Encoding::Srgb, Image::Precision::U8);
+  im.at(0, 0, 0) = 1.f;
+  im.at(0, 0, 1) = 0.5f;
+  im.at(0, 0, 3) = 0.5f;
+  const Image lin = linearized(im);
+  CHECK(lin.encoding == Image::Encoding::Linear);
+  CHECK(lin.at(0, 0, 0) == doctest::Approx(1.0));
+  CHECK(lin.at(0, 0, 1) == doctest::Approx(0.21404).epsilon(1e-4));  // IEC 61966-2-1 at 0.5
+  CHECK(lin.at(0, 0, 3) == 0.5f);
+  CHECK(linear_to_srgb(srgb_to_linear(0.3f)) == doctest::Approx(0.3f));
+}
+
+TEST_CASE("broken image files are errors with the file's name") {
+  Image out;
+  std::string err;
+  CHECK_FALSE(decode_image("", "empty.tga", out, err));
+  CHECK(err.find("empty.tga") == 0);
+  CHECK_FALSE(decode_image("\x89PNG\r\n\x1a\n garbage", "bad.png", out, err));
+  CHECK_FALSE(decode_image(std::string("v/1\x01", 4) + "junk", "bad.exr", out, err));
+  CHECK(err.find("OpenEXR") != std::string::npos);
+  CHECK_FALSE(decode_image("PF\n4 4\n-1\n" + std::string(10, '\0'), "short.pfm", out, err));
+  CHECK(err.find("shorter") != std::string::npos);
+  CHECK_FALSE(decode_image("PF\n100000000 100000000\n-1\n", "huge.pfm", out, err));
+  CHECK(err.find("more than") != std::string::npos);
+  CHECK_FALSE(decode_image("PF\n-3 4\n-1\n", "neg.pfm", out, err));
+}
+
+TEST_CASE("header-only reads match the decoded image") {
+  const auto dir = std::filesystem::temp_directory_path() / "scenec_image_info";
+  std::filesystem::create_directories(dir);
+  struct Case {
+    ImageFormat f;
+    Image im;
+  } cases[] = {{ImageFormat::Png, pattern(5, 3, 4, Image::Encoding::Srgb, Image::Precision::U8)},
+               {ImageFormat::Exr, pattern(5, 3, 3, Image::Encoding::Linear, Image::Precision::Half)},
+               {ImageFormat::Pfm, pattern(5, 3, 1, Image::Encoding::Linear, Image::Precision::Float)},
+               {ImageFormat::Hdr, pattern(5, 3, 3, Image::Encoding::Linear, Image::Precision::Float)}};
+  for (const Case& c : cases) {
+    std::string bytes, err;
+    REQUIRE(encode_image(c.im, c.f, bytes, err));
+    const auto path = (dir / ("i" + std::string(image_format_extension(c.f)))).string();
+    std::ofstream(path, std::ios::binary) << bytes;
+    ImageInfo info;
+    REQUIRE_MESSAGE(read_image_info(path, info, err), err);
+    CHECK(info.format == c.f);
+    CHECK(info.width == 5);
+    CHECK(info.height == 3);
+    CHECK(info.channels == c.im.channels);
+    CHECK(image_format_from_name(path) == c.f);
+  }
+  CHECK(image_format_from_name("a/b.JPEG") == ImageFormat::Jpeg);
+  CHECK(image_format_from_name("a.b/c") == ImageFormat::Unknown);
+  std::filesystem::remove_all(dir);
+}
