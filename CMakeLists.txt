@@ -85,11 +85,11 @@ add_library(scenec_passes STATIC
   passes/sun_position.cpp
   passes/lux_to_pbrt.cpp
   passes/pbrt_to_lux.cpp
-  passes/plan_asset_copies.cpp
+  passes/plan_assets.cpp
+  passes/mark_environment_maps.cpp
   passes/inline_ply_meshes.cpp
   passes/pbrt_to_mitsuba.cpp
   passes/plan_mitsuba_meshes.cpp
-  passes/check_asset_paths.cpp
   passes/plan_ply_meshes.cpp
   passes/plan_include_files.cpp
   passes/tessellate.cpp
@@ -116,6 +116,8 @@ add_executable(scenec
   driver/conversion_steps.cpp
   driver/streamed_conversion.cpp
   driver/support_table.cpp
+  driver/asset_files.cpp
+  driver/progress_line.cpp
 )
 target_link_libraries(scenec PRIVATE scenec_frontend scenec_passes scenec_backend CLI11::CLI11)
 target_compile_definitions(scenec PRIVATE SCENEC_VERSION="${PROJECT_VERSION}")

@@ -8,15 +8,16 @@
 #include <fmt/format.h>
 
 #include "backend/mesh/ply_writer.hpp"
+#include "frontend/image/image_reader.hpp"
 #include "frontend/mesh/obj_reader.hpp"
 #include "frontend/mesh/serialized_reader.hpp"
-#include "passes/check_asset_paths.hpp"
 #include "passes/check_pbrt_params.hpp"
 #include "passes/legalize_pbrt.hpp"
 #include "passes/check_mitsuba_params.hpp"
 #include "passes/lux_to_pbrt.hpp"
 #include "passes/inline_ply_meshes.hpp"
-#include "passes/plan_asset_copies.hpp"
+#include "passes/mark_environment_maps.hpp"
+#include "passes/plan_assets.hpp"
 #include "passes/pbrt_to_lux.hpp"
 #include "passes/mitsuba_to_pbrt.hpp"
 #include "passes/mitsuba_plugins.hpp"
@@ -34,6 +35,9 @@ namespace fs = std::filesystem;
 void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, Dialect source, SourceManager& sm,
                            const fs::path& input, const fs::path& out_path) {
   const bool writing = !o.lint && !o.emit_ir;
+  const Dialect input_dialect = source;
+  // How the source renderer reads its environment maps, before any pass renames them.
+  if (o.to && !o.emit_ir) pm.add("mark-environment-maps", mark_environment_maps);
   // PLY meshes inlined first, in the source's vocabulary (pbrt's and LuxRender's "plymesh").
   if (o.mesh_format == "inline" && mitsuba_in) {
     pm.add("inline-ply-meshes", [](PassContext& c) {
@@ -127,15 +131,6 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
     pm.add("pbrt-to-lux", pbrt_to_lux);
     pm.add("check-lux-output", check_and_drop_unread_params);  // nothing LuxRender does not read is written
   }
-  if (writing && !o.output.empty() && o.assets == "copy") {
-    pm.add("plan-asset-copies", [in = input.parent_path(), out = out_path.parent_path()](PassContext& c) {
-      plan_asset_copies(c, in, out);
-    });
-  } else if (writing && !o.output.empty()) {
-    pm.add("check-relative-asset-paths", [in = input.parent_path(), out = out_path.parent_path()](PassContext& c) {
-      check_relative_asset_paths(c, in, out);
-    });
-  }
   if (writing && o.mesh_format == "ply" && !o.output.empty() && !is_mitsuba_target(o)) {
     PlyPlanOptions po;
     po.folder = out_path.stem().string() + "-meshes";
@@ -144,6 +139,22 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
     pm.add("plan-ply-meshes", [po, next = std::make_shared<size_t>(0)](PassContext& c) {
       *next = plan_ply_meshes(c, po, *next);
     });
+  }
+  if (writing || (o.lint && o.to)) {
+    // Last: the references are final, and the meshes the passes write are known.
+    AssetPlanOptions ao;
+    ao.mode = o.assets == "reference" ? AssetMode::Reference : o.assets == "copy" ? AssetMode::Copy : AssetMode::Convert;
+    ao.input_dir = folder_of(input);
+    ao.output_dir = folder_of(out_path);
+    ao.source = input_dialect;
+    ao.target = target_dialect(o, input_dialect);
+    ao.to_stdout = o.output.empty();
+    ao.lint = o.lint;
+    ao.force = o.force;
+    ao.sources = &sm;
+    ao.per_file_folders = mitsuba_in;
+    ao.image_info = read_image_info;
+    pm.add("plan-assets", [planner = std::make_shared<AssetPlanner>(std::move(ao))](PassContext& c) { planner->run(c); });
   }
   if (writing && o.includes == "keep")
     pm.add("plan-include-files", [&sm](PassContext& c) { plan_include_files(c.scene, sm); });
@@ -164,24 +175,21 @@ bool write_mesh_assets(const Scene& scene, const fs::path& out_dir, std::vector<
   return true;
 }
 
-bool copy_assets(const Scene& scene, const SourceManager& sm, const fs::path& out_dir,
-                 std::vector<std::unique_ptr<OutputSink>>& files, std::string& err) {
-  std::error_code ec;
-  for (const Scene::AssetCopy& a : scene.asset_copies) {
-    const fs::path to = out_dir / a.to;
-    if (fs::equivalent(a.from, to, ec)) continue;  // already there
-    if (is_an_input(sm, to)) return (err = to.string() + " is an input of this conversion", false);
-    std::ifstream in(a.from, std::ios::binary);
-    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (!in.good() && !in.eof()) return (err = a.from + ": cannot be read", false);
-    fs::create_directories(to.parent_path(), ec);
-    auto sink = std::make_unique<OutputSink>();
-    if (!sink->open(to.string(), err)) return (err = to.string() + ": " + err, false);
-    sink->write(bytes);
-    if (!sink->close(err)) return (err = to.string() + ": " + err, false);
-    files.push_back(std::move(sink));
+fs::path folder_of(const fs::path& file) {
+  fs::path dir = file.parent_path();
+  return dir.empty() ? fs::path(".") : dir;
+}
+
+Dialect target_dialect(const Options& o, Dialect source) {
+  if (!o.to) return source;
+  switch (*o.to) {
+    case Format::PbrtV3: return Dialect::PbrtV3;
+    case Format::Lux: return Dialect::Lux;
+    case Format::Mitsuba06: return Dialect::Mitsuba06;
+    case Format::Mitsuba:
+    case Format::Mitsuba3: return Dialect::Mitsuba3;
+    default: return Dialect::PbrtV4;
   }
-  return true;
 }
 
 bool is_mitsuba_target(const Options& o) {

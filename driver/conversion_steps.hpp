@@ -21,14 +21,16 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
 
 // Writes the meshes passes moved into files (Scene::mesh_assets) under temporary names;
 // the sinks go to `files`, to be published with the scene.
-// The asset plan's copies (Scene::asset_copies), each written under a temporary name.
-bool copy_assets(const Scene& scene, const SourceManager& sm, const std::filesystem::path& out_dir,
-                 std::vector<std::unique_ptr<OutputSink>>& files, std::string& err);
 bool write_mesh_assets(const Scene& scene, const std::filesystem::path& out_dir,
                        std::vector<std::unique_ptr<OutputSink>>& files, std::string& error);
 
 // The file of `sm` that `p` is, if any (an output must never overwrite an input).
 bool is_an_input(const SourceManager& sm, const std::filesystem::path& p);
+
+// The folder a file is in ("." for a bare name).
+std::filesystem::path folder_of(const std::filesystem::path& file);
+// The dialect `o` converts to (the source's own without --to).
+Dialect target_dialect(const Options& o, Dialect source);
 
 PbrtWriteOptions pbrt_write_options(const Options& o, Dialect source_dialect);
 

@@ -87,9 +87,12 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
                  "inline: PLY meshes into the scene text (pbrt and LuxRender)")
       ->check(CLI::IsMember({"keep", "ply", "inline"}));
   app.add_option("--assets", o.assets,
-                 "reference: referenced images and meshes stay where they are (default); copy: they are copied next to "
-                 "the output, references rewritten where needed")
-      ->check(CLI::IsMember({"reference", "copy"}));
+                 "convert (default): files the target reads are referenced from the output's folder, those it cannot "
+                 "read (or reads in another layout, like pbrt-v4's environment maps) are converted next to the output; "
+                 "copy: as convert, and every other referenced file is copied next to the output; reference: every "
+                 "reference stays as written, what would need converting is reported")
+      ->check(CLI::IsMember({"reference", "convert", "copy"}));
+  app.add_flag("--force", o.force, "write converted or copied files even into the input's own folder");
   app.add_option("--includes", o.includes,
                  "flatten: one output file (default); keep: each included file rewritten as its own file; split (--to lux): "
                  "LuxRender's .lxs + .lxm (textures, materials) + .lxo (lights, geometry)")
@@ -174,7 +177,7 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
   }
   if (o.quiet) {
     for (auto g : {Group::Unsupported, Group::Approximated, Group::UnusedParameter, Group::Deprecated, Group::Assumption,
-                   Group::Redefinition})
+                   Group::Redefinition, Group::Io})
       o.diag.disabled.insert(g);
   }
   return std::nullopt;

@@ -11,6 +11,7 @@
 #include "backend/mitsuba/mitsuba_writer.hpp"
 #include "backend/output_sink.hpp"
 #include "backend/pbrt/pbrt_writer.hpp"
+#include "driver/asset_files.hpp"
 #include "driver/conversion_steps.hpp"
 #include "driver/streamed_conversion.hpp"
 #include "frontend/mitsuba/mitsuba_lower.hpp"
@@ -63,7 +64,12 @@ class Run {
     return kExitIo;
   }
   int done() {
+    progress_.finish();
     print_diagnostics(diags_, *sm_, o_);
+    if (!o_.quiet && (tally_.copied || tally_.converted))
+      std::cerr << fmt::format("scenec: next to {}: {} converted and {} copied file{} ({:.1f} MB)\n",
+                               fs::path(o_.output).filename().string(), tally_.converted, tally_.copied,
+                               tally_.converted + tally_.copied == 1 ? "" : "s", double(tally_.bytes) / 1e6);
     if (o_.time_passes) std::cerr << timer_.report();
     return diags_.error_count() ? kExitInputErrors : kExitOk;
   }
@@ -76,6 +82,8 @@ class Run {
   std::unique_ptr<SourceManager> sm_ = std::make_unique<SourceManager>();
   std::unique_ptr<Scene> scene_ = std::make_unique<Scene>();
   PhaseTimer timer_;
+  ProgressLine progress_{o_.quiet};
+  AssetTally tally_;
   fs::path input_, out_path_;
   bool abandoned_ = false;
 };
@@ -85,7 +93,7 @@ std::optional<int> Run::go() {
   input_ = fs::absolute(o_.input, ec);
   out_path_ = o_.output.empty() ? fs::path() : fs::absolute(o_.output, ec);
   const bool mitsuba_in = src_ == Format::Mitsuba || src_ == Format::Mitsuba06 || src_ == Format::Mitsuba3;
-  StreamedConversion streamed(o_, diags_, *sm_, timer_, input_, out_path_);
+  StreamedConversion streamed(o_, diags_, *sm_, timer_, input_, out_path_, progress_, tally_);
   pbrt::FrontendOptions fo;
   if (src_ == Format::PbrtV3) fo.force_dialect = Dialect::PbrtV3;
   if (src_ == Format::PbrtV4) fo.force_dialect = Dialect::PbrtV4;
@@ -158,7 +166,10 @@ int Run::whole_scene(bool mitsuba_in) {
     std::vector<std::unique_ptr<OutputSink>> files;
     std::string err;
     bool ok = timer_.time("write-meshes", [&] { return write_mesh_assets(scene, out_path_.parent_path(), files, err); }) &&
-              timer_.time("copy-assets", [&] { return copy_assets(scene, sm, out_path_.parent_path(), files, err); });
+              timer_.time("write-assets", [&] {
+                return copy_assets(scene, sm, out_path_.parent_path(), files, err, progress_, tally_) &&
+                       write_asset_conversions(scene, sm, out_path_.parent_path(), files, err, progress_, tally_);
+              });
     if (!ok) return io_fail(o_.output, err);
     OutputSink out;
     if (!out.open(o_.output.empty() ? "-" : o_.output, err)) return io_fail(o_.output, err);
@@ -235,7 +246,7 @@ int run_pipeline(const Options& o) {
   std::error_code ec;
   const bool writes_one_file = o.to && !o.output.empty() && o.output != "-" && o.includes == "flatten" &&
                                !fs::equivalent(o.input, o.output, ec);  // that refusal is the whole-scene path's
-  const bool stream = is_pbrt(*src) && !mitsuba_out && !lux_out && o.assets != "copy" && !o.emit_ir && o.stream_window > 0 && (o.lint || writes_one_file);
+  const bool stream = is_pbrt(*src) && !mitsuba_out && !lux_out && !o.emit_ir && o.stream_window > 0 && (o.lint || writes_one_file);
   if (stream)
     if (auto code = Run(o, *src, true).go()) return *code;
   return *Run(o, *src, false).go();

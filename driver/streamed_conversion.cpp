@@ -94,6 +94,11 @@ void StreamedConversion::convert(Scene& w) {
   // every diagnostic, as without streaming.
   if (o_.lint || diags_.error_count() || pass_diags_.error_count() || !error_.empty()) return;
   if (!timer.time("write-meshes", [&] { return write_mesh_assets(w, out_path_.parent_path(), files_, error_); })) return;
+  if (!timer.time("write-assets", [&] {
+        return copy_assets(w, sm_, out_path_.parent_path(), files_, error_, progress_, tally_) &&
+               write_asset_conversions(w, sm_, out_path_.parent_path(), files_, error_, progress_, tally_);
+      }))
+    return;
   if (!writer_) {
     if (!out_.open(o_.output, error_)) return;
     writer_.emplace(out_, pbrt_write_options(o_, source_));

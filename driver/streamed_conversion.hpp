@@ -14,6 +14,8 @@
 
 #include "backend/output_sink.hpp"
 #include "backend/pbrt/pbrt_writer.hpp"
+#include "driver/asset_files.hpp"
+#include "driver/progress_line.hpp"
 #include "driver/options.hpp"
 #include "frontend/pbrt/pbrt_frontend.hpp"
 #include "passes/pass_manager.hpp"
@@ -27,9 +29,10 @@ namespace scenec {
 class StreamedConversion final : public pbrt::WindowSink {
  public:
   StreamedConversion(const Options& o, DiagnosticEngine& diags, SourceManager& sm, PhaseTimer& timer,
-                     std::filesystem::path input, std::filesystem::path out_path)
+                     std::filesystem::path input, std::filesystem::path out_path, ProgressLine& progress,
+                     AssetTally& tally)
       : o_(o), diags_(diags), pass_diags_(o.diag), sm_(sm), timer_(timer), input_(std::move(input)),
-        out_path_(std::move(out_path)) {}
+        out_path_(std::move(out_path)), progress_(progress), tally_(tally) {}
   ~StreamedConversion() override { stop_worker(); }
 
   void window(Scene& w) override;
@@ -63,10 +66,12 @@ class StreamedConversion final : public pbrt::WindowSink {
   SourceManager& sm_;
   PhaseTimer& timer_;
   std::filesystem::path input_, out_path_;
+  ProgressLine& progress_;
+  AssetTally& tally_;
   std::optional<PassManager> passes_;
   OutputSink out_;
   std::optional<PbrtStreamWriter> writer_;
-  std::vector<std::unique_ptr<OutputSink>> files_;  // meshes
+  std::vector<std::unique_ptr<OutputSink>> files_;  // meshes and assets
   std::string error_;
   Dialect source_ = Dialect::PbrtV3;
   size_t windows_ = 0;

@@ -128,7 +128,8 @@ std::string DiagnosticEngine::render_text(const SourceManager& sm, bool color) c
     std::string_view sev = err ? "error" : severity_name(d->severity);
     std::string where = d->loc.valid() ? sm.format(d->loc) + ": " : std::string("scenec: ");
     std::string flag;
-    if (d->group != Group::Syntax && d->group != Group::Io)
+    // An I/O error is no warning group; a missing asset is a warning -Wno-io silences.
+    if (d->group != Group::Syntax && !(d->group == Group::Io && d->severity == Severity::Error))
       flag = fmt::format(" [-W{}{}]", err && d->severity != Severity::Error ? "error=" : "",
                          group_name(d->group));
     if (color) {

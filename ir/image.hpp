@@ -37,6 +37,14 @@ struct Image {
   int colour_channels() const { return has_alpha() ? channels - 1 : channels; }
 };
 
+// What a file's header says, without decoding its pixels.
+struct ImageInfo {
+  ImageFormat format = ImageFormat::Unknown;
+  int width = 0, height = 0, channels = 0;
+  Image::Precision precision = Image::Precision::U8;
+  bool is_float() const { return precision == Image::Precision::Half || precision == Image::Precision::Float; }
+};
+
 // How an environment map's pixels cover the sphere of directions, in pbrt's light frame
 // (DESIGN.md §2): Equirect u = φ/2π, v = θ/π (pbrt-v3, Mitsuba through its frame change,
 // LuxRender "latlong"); EqualArea the square octahedral map pbrt-v4 reads; LuxAngular and

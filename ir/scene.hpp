@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ir/chunked_vector.hpp"
+#include "ir/image.hpp"
 #include "ir/params.hpp"
 #include "ir/source_loc.hpp"
 #include "ir/transform.hpp"
@@ -61,6 +62,13 @@ struct Light : Plugin {
   AnimatedTransform light_to_world;
   std::string medium;  // the outside medium at the light
   std::string group;   // LuxRender's LightGroup ("": the default group)
+  // An environment map's image as the source renderer reads it (issue #5), set before any
+  // conversion (passes/mark_environment_maps): its layout, and what its values mean:
+  // env_gamma 0 = the file's own encoding (8-bit values sRGB-decoded, floats linear);
+  // g > 0 = every value raised to g (pbrt-v3 reads 8-bit maps raw: 1; LuxRender's "gamma").
+  // The asset plan compares them with the target's.
+  EnvMapping env_mapping = EnvMapping::None;
+  float env_gamma = 0;
 };
 
 struct AreaLight : Plugin {
@@ -144,6 +152,17 @@ struct Scene {
     SourceLoc loc;
   };
   std::vector<AssetCopy> asset_copies;
+  // Image files the plan converts for the target (issue #5): read `from`, decode its values
+  // as the source renderer does (`gamma`, as Light::env_gamma), resample it from one layout
+  // to the other when they differ, and write `format` at `to` (relative to the output's folder).
+  struct AssetConversion {
+    std::string from, to;
+    ImageFormat format = ImageFormat::Unknown;
+    EnvMapping from_mapping = EnvMapping::None, to_mapping = EnvMapping::None;
+    float gamma = 0;  // < 0: keep the stored values (8-bit code values stay code values)
+    SourceLoc loc;
+  };
+  std::vector<AssetConversion> asset_conversions;
   std::vector<IncludeOutput> include_outputs;  // empty: print one flattened file
   // Mitsuba's <path>: folders searched for relative file names before the referring
   // file's own folder, the latest first (absolute paths).

@@ -29,10 +29,17 @@ Pt octant_to_square(double phi, double z, int q, bool upper) {
   return {(a + 1) / 2, (b + 1) / 2};
 }
 
-double polygon_area(const std::vector<Pt>& p) {
+// A convex polygon of at most 4 + 4 vertices (a quadrilateral clipped by a pixel's four
+// sides), on the stack: the resampler clips millions of them.
+struct Poly {
+  std::array<Pt, 12> p;
+  int n = 0;
+};
+
+double polygon_area(const Poly& poly) {
   double a = 0;
-  for (size_t i = 0; i < p.size(); ++i) {
-    const Pt &s = p[i], &e = p[(i + 1) % p.size()];
+  for (int i = 0; i < poly.n; ++i) {
+    const Pt &s = poly.p[size_t(i)], &e = poly.p[size_t((i + 1) % poly.n)];
     a += s.u * e.v - e.u * s.v;
   }
   return std::abs(a) / 2;
@@ -40,20 +47,18 @@ double polygon_area(const std::vector<Pt>& p) {
 
 // Sutherland–Hodgman against one axis-aligned half-plane: keep coord(axis) ≥ c (sign > 0)
 // or ≤ c (sign < 0).
-void clip(std::vector<Pt>& poly, std::vector<Pt>& tmp, int axis, double c, double sign) {
-  tmp.clear();
-  auto inside = [&](const Pt& p) { return sign * ((axis == 0 ? p.u : p.v) - c) >= 0; };
-  for (size_t i = 0; i < poly.size(); ++i) {
-    const Pt &s = poly[i], &e = poly[(i + 1) % poly.size()];
-    const bool si = inside(s), ei = inside(e);
-    if (si) tmp.push_back(s);
-    if (si != ei) {
-      const double ds = (axis == 0 ? s.u : s.v) - c, de = (axis == 0 ? e.u : e.v) - c;
+void clip(const Poly& in, Poly& out, int axis, double c, double sign) {
+  out.n = 0;
+  auto coord = [&](const Pt& p) { return axis == 0 ? p.u : p.v; };
+  for (int i = 0; i < in.n; ++i) {
+    const Pt &s = in.p[size_t(i)], &e = in.p[size_t((i + 1) % in.n)];
+    const double ds = sign * (coord(s) - c), de = sign * (coord(e) - c);
+    if (ds >= 0) out.p[size_t(out.n++)] = s;
+    if ((ds >= 0) != (de >= 0)) {
       const double t = ds / (ds - de);
-      tmp.push_back({s.u + t * (e.u - s.u), s.v + t * (e.v - s.v)});
+      out.p[size_t(out.n++)] = {s.u + t * (e.u - s.u), s.v + t * (e.v - s.v)};
     }
   }
-  poly.swap(tmp);
 }
 
 // Calls f(x, y, w) for every pixel of an n×n grid over [0,1]² that the cell φ ∈ [φ0, φ1],
@@ -61,7 +66,8 @@ void clip(std::vector<Pt>& poly, std::vector<Pt>& tmp, int axis, double c, doubl
 // (φ1 − φ0)(z0 − z1) / 4π: the map is equal-area).
 template <class F>
 void for_each_overlap(double phi0, double phi1, double z0, double z1, int n, F&& f) {
-  std::vector<Pt> poly, piece, tmp;
+  Poly poly, a, b;
+  const double to_unit = 1.0 / (double(n) * n);
   for (int q = 0; q < 4; ++q) {
     const double pa = std::max(phi0, q * kPi / 2), pb = std::min(phi1, (q + 1) * kPi / 2);
     if (pb <= pa) continue;
@@ -69,30 +75,36 @@ void for_each_overlap(double phi0, double phi1, double z0, double z1, int n, F&&
       const bool upper = hemi == 0;
       const double za = upper ? std::min(z0, 1.0) : std::min(z0, 0.0), zb = upper ? std::max(z1, 0.0) : std::max(z1, -1.0);
       if (za <= zb) continue;
-      poly = {octant_to_square(pa, za, q, upper), octant_to_square(pb, za, q, upper), octant_to_square(pb, zb, q, upper),
-              octant_to_square(pa, zb, q, upper)};
-      double umin = 1, umax = 0, vmin = 1, vmax = 0;
-      for (Pt& p : poly) {
+      poly.n = 4;
+      poly.p[0] = octant_to_square(pa, za, q, upper);
+      poly.p[1] = octant_to_square(pb, za, q, upper);
+      poly.p[2] = octant_to_square(pb, zb, q, upper);
+      poly.p[3] = octant_to_square(pa, zb, q, upper);
+      double umin = n, umax = 0, vmin = n, vmax = 0;  // in pixels
+      for (int i = 0; i < 4; ++i) {
+        Pt& p = poly.p[size_t(i)];
         p.u *= n, p.v *= n;
         umin = std::min(umin, p.u), umax = std::max(umax, p.u), vmin = std::min(vmin, p.v), vmax = std::max(vmax, p.v);
       }
       const int x0 = std::clamp(int(std::floor(umin)), 0, n - 1), x1 = std::clamp(int(std::ceil(umax)) - 1, x0, n - 1);
       const int y0 = std::clamp(int(std::floor(vmin)), 0, n - 1), y1 = std::clamp(int(std::ceil(vmax)) - 1, y0, n - 1);
-      const double to_unit = 1.0 / (double(n) * n);
       if (x0 == x1 && y0 == y1) {
         f(x0, y0, polygon_area(poly) * to_unit);
         continue;
       }
-      for (int y = y0; y <= y1; ++y)
+      for (int y = y0; y <= y1; ++y) {
+        // The row's strip first, then each pixel of it.
+        clip(poly, a, 1, y, 1);
+        clip(a, b, 1, y + 1, -1);
+        if (b.n < 3) continue;
         for (int x = x0; x <= x1; ++x) {
-          piece = poly;
-          clip(piece, tmp, 0, x, 1);
-          clip(piece, tmp, 0, x + 1, -1);
-          clip(piece, tmp, 1, y, 1);
-          clip(piece, tmp, 1, y + 1, -1);
-          if (piece.size() >= 3)
-            if (const double w = polygon_area(piece) * to_unit; w > 0) f(x, y, w);
+          clip(b, a, 0, x, 1);
+          Poly c;
+          clip(a, c, 0, x + 1, -1);
+          if (c.n >= 3)
+            if (const double w = polygon_area(c) * to_unit; w > 0) f(x, y, w);
         }
+      }
     }
   }
 }

@@ -663,8 +663,8 @@ void Converter::light(Light& l) {
   } else if (t == "infinite" || t == "infinitesample") {
     intensity("L");
     if (auto m = renamed(in.get({"mapname"}), "mapname")) out.add(*m);
-    if (auto mp = in.str({"mapping"}); mp && *mp != "latlong")
-      d_.warning(Group::Approximated, l.loc, "mapping", fmt::format("environment mapping \"{}\" read as latitude-longitude", *mp));
+    // The mapping and gamma say how LuxRender reads the image (Light::env_mapping and
+    // env_gamma, marked before this pass): the asset plan converts it or reports it.
     in.consume({"mapping", "gamma"});
     t = "infinite";
   } else if (t == "sun" || t == "sunsky" || t == "sunsky2" || t == "sky" || t == "sky2") {

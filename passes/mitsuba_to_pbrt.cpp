@@ -881,9 +881,6 @@ void Converter::light(Light& l) {
     mrot.block<3, 1>(0, 3).setZero();
     Mat4 w = mrot * p;
     l.light_to_world = AnimatedTransform(w, w);
-    d_.warning(Group::Approximated, l.loc, "envmap",
-               "pbrt-v4 needs the environment map as an equal-area octahedral square image: the equirect file is "
-               "referenced as it is (resampling is issue #5)");
     t = "infinite";
   } else {
     d_.warning(Group::Unsupported, l.loc, t, fmt::format("emitter \"{}\" has no pbrt equivalent yet: dropped", t));

@@ -243,13 +243,9 @@ void downgrade_light(Plugin& l, DiagnosticEngine& d) {
     sc->type = ParamType::Rgb;
     sc->floats = {sc->floats[0], sc->floats[0], sc->floats[0]};
   }
-  if (Param* f = e.get("filename"); f && l.type == "infinite") {
-    f->name = "mapname";
-    e.approximated(f->loc, "filename",
-                   "pbrt-v3 reads environment maps as equirect images; a pbrt-v4 equal-area map must be resampled");
-  } else if (f) {
-    f->name = "mapname";
-  }
+  // pbrt-v3 reads environment maps as equirect images: the asset plan resamples pbrt-v4's
+  // equal-area one (passes/plan_assets).
+  if (Param* f = e.get("filename")) f->name = "mapname";
   for (auto n : {"power", "illuminance"})
     if (Param* p = e.get(n))
       e.unsupported(p->loc, n, fmt::format("pbrt-v3 lights have no \"{}\" normalization: dropped", n)), e.params().erase(n);

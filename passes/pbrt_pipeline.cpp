@@ -12,7 +12,7 @@ void add_pbrt_conversion_passes(PassManager& pm, Dialect source, Dialect target,
   if (source == target) return;  // same version: the input is kept as it is
   if (target == Dialect::PbrtV4) {
     pm.add("split-shape-material-params", split_shape_material_params);
-    pm.add("pbrt-upgrade", [legalize](PassContext& c) { pbrt_upgrade(c, legalize); });
+    pm.add("pbrt-upgrade", pbrt_upgrade);
   } else {
     pm.add("pbrt-downgrade", pbrt_downgrade);
   }

@@ -165,10 +165,13 @@ void Converter::texture(Texture& t) {
   In in{t.params};
   in.consume({"mapping", "uscale", "vscale", "udelta", "vdelta", "v1", "v2"});
   if (t.type == "imagemap") {
-    // pbrt-v3 decodes with the sRGB curve when "gamma" is true, by default for .png and .tga
-    // files (textures/imagemap.cpp): LuxRender's 2.2. Its own default is 1 (as stored).
+    // pbrt decodes 8-bit files with the sRGB curve unless told otherwise ("gamma" false in
+    // v3, whose default is on for the 8-bit files it reads; JPEG, BMP and the rest come
+    // from pbrt-v4 or Mitsuba, which decode them as sRGB too): LuxRender's 2.2. Float files
+    // are linear. LuxRender's own default is 1 (the values as stored).
     const ImageFormat f = image_format_from_name(in.str({"filename"}).value_or(""));
-    const bool srgb = in.flag({"gamma"}).value_or(f == ImageFormat::Png || f == ImageFormat::Tga);
+    const bool is_float = f == ImageFormat::Exr || f == ImageFormat::Pfm || f == ImageFormat::Hdr;
+    const bool srgb = in.flag({"gamma"}).value_or(!is_float);
     t.params.erase("gamma");
     t.params.add(ParamList::make_float("gamma", {srgb ? 2.2f : 1.f}, t.loc));
     t.params.find("gamma");  // written here: not an unused one

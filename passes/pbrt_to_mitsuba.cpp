@@ -820,10 +820,7 @@ void Converter::light(Light& l) {
     rot.block<3, 1>(0, 3).setZero();
     Mat4 w = rot * p.transpose();
     l.light_to_world = AnimatedTransform(w, w);
-    if (!from_v3_)
-      d_.warning(Group::Approximated, l.loc, "infinite",
-                 "pbrt-v4 environment maps are equal-area octahedral images, Mitsuba's equirectangular: the file is "
-                 "referenced as it is (resampling is issue #5)");
+    // pbrt-v4's equal-area map becomes an equirect one in the asset plan (passes/plan_assets).
     t = "envmap";
   } else {
     d_.warning(Group::Unsupported, l.loc, t, fmt::format("light \"{}\" has no Mitsuba equivalent yet: dropped", t));

@@ -268,9 +268,7 @@ void upgrade_light_scale(PluginEdit& e, std::initializer_list<std::string_view> 
   }
 }
 
-// `for_pbrt_v4`: the result is printed as pbrt-v4, so file formats only pbrt-v4 needs
-// (an equal-area environment map) are reported.
-void upgrade_light(Light& l, DiagnosticEngine& d, bool for_pbrt_v4) {
+void upgrade_light(Light& l, DiagnosticEngine& d) {
   PluginEdit e(l, d, kV4);
   e.params().erase("samples");
   e.params().erase("nsamples");
@@ -288,10 +286,8 @@ void upgrade_light(Light& l, DiagnosticEngine& d, bool for_pbrt_v4) {
     }
     mp = e.get("mapname");
     mp->name = "filename";
-    if (l.type == "infinite" && for_pbrt_v4)
-      e.approximated(mp->loc, "mapname",
-                     "pbrt-v4 reads environment maps as square equal-area octahedral images: the equirect image must "
-                     "be resampled (pbrt-v4's `imgtool makeequiarea`); the reference is kept as it is");
+    // pbrt-v4 reads environment maps as square equal-area images: the asset plan resamples
+    // the equirect one (passes/plan_assets), as pbrt-v4's `imgtool makeequiarea` would.
   }
 }
 
@@ -411,14 +407,14 @@ void upgrade_options(Scene& s, DiagnosticEngine& d) {
 
 }  // namespace
 
-void pbrt_upgrade(PassContext& ctx, bool for_pbrt_v4) {
+void pbrt_upgrade(PassContext& ctx) {
   Scene& s = ctx.scene;
   DiagnosticEngine& d = ctx.diags;
   if (s.dialect != Dialect::PbrtV3) return;
   upgrade_options(s, d);
   for (auto& m : s.materials) upgrade_material(m, s, d);
   for (auto& t : s.textures) upgrade_texture(t, d);
-  for (auto& l : s.lights) upgrade_light(l, d, for_pbrt_v4);
+  for (auto& l : s.lights) upgrade_light(l, d);
   for (auto& a : s.area_lights) {
     PluginEdit e(a, d, kV4);
     if (a.type == "area") a.type = "diffuse";

@@ -8,8 +8,6 @@
 
 namespace scenec {
 
-// `for_pbrt_v4` false: the scene goes on to another format (Mitsuba), so what only a
-// pbrt-v4 file needs (an equal-area environment map) is not reported.
-void pbrt_upgrade(PassContext& ctx, bool for_pbrt_v4 = true);
+void pbrt_upgrade(PassContext& ctx);
 
 }  // namespace scenec

@@ -10,13 +10,6 @@
 
 namespace scenec {
 
-// What a file's header says, without decoding its pixels.
-struct ImageInfo {
-  ImageFormat format = ImageFormat::Unknown;
-  int width = 0, height = 0, channels = 0;
-  Image::Precision precision = Image::Precision::U8;
-};
-
 // Largest image we decode, in pixels: a corrupt header must not make us allocate terabytes.
 inline constexpr long long kMaxImagePixels = 1LL << 28;
 

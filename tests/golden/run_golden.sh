@@ -23,8 +23,12 @@ for dir in "$here"/*/; do
   for target in $targets; do
     ext=pbrt
     case $target in mitsuba*) ext=xml ;; lux) ext=lxs ;; esac
-    # Run from the case folder so that locations in diagnostics are relative and stable.
-    (cd "$dir" && "$scenec" "$input" --to "$target" -o "$tmp/out.$ext" 2>"$tmp/diag"; echo "exit $?" >>"$tmp/diag")
+    # Run from a copy of the case folder, writing into a folder beside it, so that locations
+    # in diagnostics and the references rebased to the output's folder (../case/...) are
+    # the same on every machine.
+    rm -rf "$tmp/case" "$tmp/out" && cp -r "$dir" "$tmp/case" && mkdir "$tmp/out"
+    (cd "$tmp/case" && "$scenec" "$input" --to "$target" -o "$tmp/out/out.$ext" 2>"$tmp/diag"; echo "exit $?" >>"$tmp/diag")
+    mv "$tmp/out/out.$ext" "$tmp/out.$ext" 2>/dev/null
     [ -f "$tmp/out.$ext" ] || : >"$tmp/out.$ext"
     if [ "$update" = "--update" ]; then
       cp "$tmp/out.$ext" "$dir/expected.$target.$ext"

@@ -28,7 +28,7 @@
         </film>
     </sensor>
     <texture type="bitmap" id="wood">
-        <string name="filename" value="textures/wood.png"/>
+        <string name="filename" value="../case/textures/wood.png"/>
         <float name="uscale" value="4"/>
         <float name="vscale" value="2"/>
         <float name="uoffset" value="0.5"/>
@@ -98,7 +98,7 @@
         </emitter>
     </shape>
     <emitter type="envmap">
-        <string name="filename" value="sky.exr"/>
+        <string name="filename" value="../case/sky.exr"/>
         <float name="scale" value="0.5"/>
         <float name="samplingWeight" value="1"/>
     </emitter>

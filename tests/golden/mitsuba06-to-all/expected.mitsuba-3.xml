@@ -24,7 +24,7 @@
         </film>
     </sensor>
     <texture type="bitmap" id="wood">
-        <string name="filename" value="textures/wood.png"/>
+        <string name="filename" value="../case/textures/wood.png"/>
         <string name="filter_type" value="bilinear"/>
         <transform name="to_uv">
             <matrix value="4 0 0 0.5 0 2 0 0 0 0 1 0 0 0 0 1"/>
@@ -95,7 +95,7 @@
         </emitter>
     </shape>
     <emitter type="envmap">
-        <string name="filename" value="sky.exr"/>
+        <string name="filename" value="../case/sky.exr"/>
         <float name="scale" value="0.5"/>
     </emitter>
 </scene>

@@ -31,7 +31,7 @@
         <float name="voffset" value="0"/>
     </texture>
     <texture type="bitmap" id="albedo">
-        <string name="filename" value="textures/albedo.png"/>
+        <string name="filename" value="../case/textures/albedo.png"/>
         <string name="wrapMode" value="mirror"/>
         <float name="gamma" value="1"/>
     </texture>

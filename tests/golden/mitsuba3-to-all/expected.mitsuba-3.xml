@@ -30,7 +30,7 @@
         </transform>
     </texture>
     <texture type="bitmap" id="albedo">
-        <string name="filename" value="textures/albedo.png"/>
+        <string name="filename" value="../case/textures/albedo.png"/>
         <boolean name="raw" value="true"/>
         <string name="wrap_mode" value="mirror"/>
     </texture>

@@ -22,14 +22,14 @@
         </film>
     </sensor>
     <emitter type="envmap">
-        <string name="filename" value="sky.exr"/>
+        <string name="filename" value="../case/sky.exr"/>
         <float name="scale" value="2"/>
         <transform name="to_world">
             <matrix value="0 0 -1 0 1 0 0 0 0 1 0 0 0 0 0 1"/>
         </transform>
     </emitter>
     <texture type="bitmap" id="tile">
-        <string name="filename" value="tile.png"/>
+        <string name="filename" value="../case/tile.png"/>
         <transform name="to_uv">
             <matrix value="1 0 0 0 0 -1 0 1 0 0 1 0 0 0 0 1"/>
         </transform>
