@@ -20,6 +20,11 @@ bool OutputSink::open(const std::string& path, std::string& error) {
     is_stdout_ = true;
     return true;
   }
+  // The output's folder is made if it is missing (as for the files written beside it).
+  if (const auto dir = std::filesystem::path(path).parent_path(); !dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+  }
   tmp_path_ = path + ".scenec-tmp-" + std::to_string(::getpid());
   file_ = std::fopen(tmp_path_.c_str(), "wb");
   if (!file_) {
