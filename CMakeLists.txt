@@ -95,6 +95,8 @@ add_library(scenec_passes STATIC
   passes/tessellate.cpp
   passes/photometry.cpp
   passes/envmap_resample.cpp
+  passes/diff/observables.cpp
+  passes/diff/scene_diff.cpp
 )
 target_link_libraries(scenec_passes PUBLIC scenec_ir)
 
@@ -118,6 +120,7 @@ add_executable(scenec
   driver/support_table.cpp
   driver/asset_files.cpp
   driver/progress_line.cpp
+  driver/diff_command.cpp
 )
 target_link_libraries(scenec PRIVATE scenec_frontend scenec_passes scenec_backend CLI11::CLI11)
 target_compile_definitions(scenec PRIVATE SCENEC_VERSION="${PROJECT_VERSION}")

@@ -3,6 +3,7 @@
 #include <cstring>
 #include <iostream>
 
+#include "driver/diff_command.hpp"
 #include "driver/options.hpp"
 #include "driver/pipeline.hpp"
 #include "driver/support_table.hpp"
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
     std::cout << scenec::support_table_markdown();
     return 0;
   }
+  if (argc >= 2 && std::strcmp(argv[1], "diff") == 0) return scenec::run_diff(argc - 1, argv + 1);
   scenec::Options opts;
   if (auto code = scenec::parse_options(argc, argv, opts)) return *code;
   return scenec::run_pipeline(opts);

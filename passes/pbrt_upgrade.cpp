@@ -22,8 +22,10 @@ void upgrade_roughness(PluginEdit& e, std::initializer_list<std::pair<std::strin
   for (auto [name, def] : defaults) {
     Param* p = e.get(name);
     if (!p) {
-      // A v3 default that v4 would read differently: write it out.
+      // A v3 default that v4 would read differently: write it out (not "roughness" when
+      // uroughness or vroughness, which both versions read instead, is given).
       if (def == 0) continue;
+      if (name == "roughness" && (e.params().has("uroughness") || e.params().has("vroughness"))) continue;
       e.params().add(ParamList::make_float(std::string(name), {float(remap ? pbrt_v3_roughness_to_alpha(def) : def)}, e.plugin().loc));
       any = true;
       continue;

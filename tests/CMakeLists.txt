@@ -28,6 +28,7 @@ add_executable(scenec_tests
   unit/lux_test.cpp
   unit/image_test.cpp
   unit/envmap_test.cpp
+  unit/diff_test.cpp
 )
 target_link_libraries(scenec_tests PRIVATE scenec_test_support doctest::doctest)
 add_test(NAME unit COMMAND scenec_tests)

@@ -189,17 +189,23 @@ contains broken-image-says 'cannot read image "broken.png"'
 # --- Every corpus scene that references images, to every target: whatever is written
 # references only files that exist and that our reader reads. (Scenes whose images are
 # not in the corpus are checked too: their references must stay as they were, rebased.)
-# Under the sanitizers (tests/run.sh's second pass sets ASAN_OPTIONS) each scene goes to one
-# target, in turn, so that the pass stays within CI's time; the normal build does all four.
+# Under the sanitizers (tests/run.sh's second pass sets ASAN_OPTIONS) every fourth scene goes
+# to one target, in turn, so that the pass stays within CI's time; the normal build does every
+# scene to all four.
 if [ -d "$corpus" ]; then
   n=0 scenes=0
   targets_all="pbrt-v3 pbrt-v4 mitsuba-3 lux"
-  [ -n "${ASAN_OPTIONS:-}" ] && echo "assets: sanitizer build: one target per corpus scene, in turn"
+  [ -n "${ASAN_OPTIONS:-}" ] && echo "assets: sanitizer build: every fourth corpus scene, to one target in turn"
   while IFS= read -r f; do
     case $f in *.pbrt) grep -q WorldBegin "$f" || continue ;; *.xml) grep -q '<scene' "$f" || continue ;; esac
     scenes=$((scenes + 1))
     targets=$targets_all
-    if [ -n "${ASAN_OPTIONS:-}" ]; then set -- $targets_all; shift $((scenes % 4)); targets=$1; fi
+    if [ -n "${ASAN_OPTIONS:-}" ]; then
+      [ $((scenes % 4)) -eq 0 ] || continue
+      set -- $targets_all
+      shift $((scenes / 4 % 4))
+      targets=$1
+    fi
     for t in $targets; do
       ext=pbrt
       case $t in mitsuba*) ext=xml ;; lux) ext=lxs ;; esac

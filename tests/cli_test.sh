@@ -154,5 +154,21 @@ check obj-missing 1 "$scenec" "$tmp/obj/m.xml" --to pbrt-v4 -o "$tmp/objout/m.pb
 contains obj-missing 'm.xml:2:1: error: cannot read mesh "none.obj"'
 check version 0 "$scenec" --version
 check help 0 "$scenec" --help
+# scenec diff: the cornell box against its conversion to every target agrees; a mirrored
+# camera does not; exit codes.
+for t in pbrt-v3 mitsuba-3 mitsuba-0.6 lux; do
+  ext=pbrt
+  case $t in mitsuba*) ext=xml ;; lux) ext=lxs ;; esac
+  "$scenec" "$scene" --to "$t" -o "$tmp/diff/c.$ext" -q
+  check "diff-$t" 0 "$scenec" diff "$scene" "$tmp/diff/c.$ext"
+  contains "diff-$t-agree" "the scenes agree within the tolerances"
+done
+sed 's/^LookAt/Scale -1 1 1\nLookAt/' "$scene" >"$tmp/diff/mirrored.pbrt"
+check diff-mirrored 1 "$scenec" diff "$scene" "$tmp/diff/mirrored.pbrt"
+contains diff-mirrored-says "| camera ray angle |"
+check diff-json 1 "$scenec" diff "$scene" "$tmp/diff/mirrored.pbrt" --json
+contains diff-json '"agree": false'
+check diff-missing 3 "$scenec" diff "$scene" "$tmp/none.pbrt"
+check diff-usage 2 "$scenec" diff "$scene"
 echo "cli: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]
