@@ -180,6 +180,13 @@ check quiet 0 "$scenec" "$tmp/v4/scene.pbrt" --to pbrt-v3 -o "$tmp/q/scene.pbrt"
 [ ! -s "$tmp/log" ] && ok || { bad "-q printed:"; cat "$tmp/log"; }
 check no-tty 0 "$scenec" "$tmp/v4/scene.pbrt" --to pbrt-v3 -o "$tmp/nt/scene.pbrt"
 ! grep -q $'\r' "$tmp/log" && ok || bad "a progress line was printed to a file"
+# On a terminal (script(1) gives the run one) a progress line shows, and is erased; -q hides it.
+if command -v script >/dev/null; then
+  script -qec "$scenec $tmp/v3/s.pbrt --to pbrt-v4 -o $tmp/tty/s.pbrt" /dev/null >"$tmp/log" 2>&1
+  grep -q 'scenec: \[0/1\] converting sky.png' "$tmp/log" && grep -q $'\r\033\[K' "$tmp/log" && ok || { bad "no progress line on a terminal:"; cat -v "$tmp/log"; }
+  script -qec "$scenec $tmp/v3/s.pbrt --to pbrt-v4 -o $tmp/tty2/s.pbrt -q" /dev/null >"$tmp/log" 2>&1
+  ! grep -q 'converting' "$tmp/log" && ok || bad "-q showed a progress line"
+fi
 # A broken image is reported, not converted, and the scene is still written.
 printf 'not an image' >"$tmp/v3/broken.png"
 printf 'WorldBegin\nLightSource "infinite" "string mapname" "broken.png"\nWorldEnd\n' >"$tmp/v3/b.pbrt"
