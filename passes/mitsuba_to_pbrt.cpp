@@ -768,13 +768,15 @@ void Converter::shape(Shape& sh) {
   } else if (sh.type == "ply") {
     if (auto f = in.str({"filename"})) out.add(ParamList::make_string("filename", {*f}, sh.loc));
     in.consume({"faceNormals", "face_normals"});
-    sh.reverse_orientation = flip;
+    // Mitsuba takes a mesh's face normal from its world-space winding; pbrt flips that when
+    // the transform swaps handedness (reverseOrientation ^ transformSwapsHandedness).
+    sh.reverse_orientation = flip != (sh.object_to_world.start.block<3, 3>(0, 0).determinant() < 0);
     sh.type = "plymesh";
   } else if (sh.type == "obj" || sh.type == "serialized") {
     // Left for passes/plan_mitsuba_meshes, which reads the file and writes it as PLY.
     in.consume({"filename", "faceNormals", "face_normals", "flipTexCoords", "flip_tex_coords", "shapeIndex", "shape_index",
                 "maxSmoothAngle", "max_smooth_angle"});
-    sh.reverse_orientation = flip;
+    sh.reverse_orientation = flip != (sh.object_to_world.start.block<3, 3>(0, 0).determinant() < 0);  // as for "ply"
     report_unused(sh, d_, "shape");
     return;
   } else {

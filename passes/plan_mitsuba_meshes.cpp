@@ -46,10 +46,15 @@ void plan_mitsuba_meshes(PassContext& ctx, const SourceManager& sm, const std::s
     if (flip_v)
       for (size_t i = 1; i < m.uv.size(); i += 2) m.uv[i] = 1 - m.uv[i];
     if (face_normals) m.N.clear();
-    if (sh.reverse_orientation && !m.N.empty()) {
-      // With normals, pbrt orients the surface by them and ignores ReverseOrientation.
-      for (float& n : m.N) n = -n;
-      for (size_t i = 0; i + 2 < m.indices.size(); i += 3) std::swap(m.indices[i + 1], m.indices[i + 2]);
+    // mitsuba_to_pbrt set ReverseOrientation to Mitsuba's flip_normals XOR the transform's
+    // handedness swap. With normals, both renderers orient the surface by them (Mitsuba
+    // flipping them under flip_normals) and pbrt ignores ReverseOrientation: flip them here.
+    const bool swaps = sh.object_to_world.start.block<3, 3>(0, 0).determinant() < 0;
+    if (!m.N.empty()) {
+      if (sh.reverse_orientation != swaps) {
+        for (float& n : m.N) n = -n;
+        for (size_t i = 0; i + 2 < m.indices.size(); i += 3) std::swap(m.indices[i + 1], m.indices[i + 2]);
+      }
       sh.reverse_orientation = false;
     }
     MeshAsset a;
