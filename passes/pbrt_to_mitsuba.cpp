@@ -12,6 +12,7 @@
 #include <cmath>
 #include <numbers>
 
+#include <Eigen/QR>
 #include <fmt/format.h>
 
 #include "ir/matrix_param.hpp"
@@ -108,6 +109,7 @@ class Converter {
 
   void film();
   void camera();
+  void fold_camera_scale(Camera& c, double fov);
   void filter();
   void sampler();
   void integrator();
@@ -170,6 +172,44 @@ void Converter::film() {
   f.params = std::move(out);
 }
 
+// Mitsuba refuses scale and shear in a perspective camera's to_world (perspective.cpp:
+// "Scale factors in the camera-to-world transformation are not allowed!"); pbrt applies
+// them to the rays. With the linear part M = Q·R (Q orthonormal, R upper triangular with a
+// positive diagonal), the ray through screen point (x, y) runs along
+// Q·((r11 x + r12 y) t + r13, r22 y t + r23, r33) for t = tan(fov / 2): R is a screen window
+// scaled by r11/r33 and r22/r33 and shifted by r13/(r33 t) and r23/(r33 t), plus a shear r12
+// that no window expresses (reported). The camera keeps Q, the window takes the rest.
+void Converter::fold_camera_scale(Camera& c, double fov) {
+  const Eigen::Matrix3d m = c.camera_to_world.start.block<3, 3>(0, 0);
+  // A rotation printed at float precision is orthonormal to about 1e-7: that is not a scale.
+  if ((m.transpose() * m - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-5) return;
+  if (c.camera_to_world.animated()) {
+    d_.warning(Group::Unsupported, c.loc, "camera",
+               "an animated camera transform with scale or shear: Mitsuba refuses them, and they are kept");
+    return;
+  }
+  Eigen::HouseholderQR<Eigen::Matrix3d> qr(m);
+  Eigen::Matrix3d q = qr.householderQ(), r = qr.matrixQR().triangularView<Eigen::Upper>();
+  for (int i = 0; i < 3; ++i)
+    if (r(i, i) < 0) r.row(i) *= -1, q.col(i) *= -1;
+  const double t = std::tan(fov * kDeg / 2), a = double(width_) / height_;
+  double x0 = a > 1 ? -a : -1, x1 = -x0, y0 = a > 1 ? -1 : -1 / a, y1 = -y0;
+  if (const Param* sw = c.params.find("screenwindow"); sw && sw->floats.size() == 4)
+    x0 = sw->floats[0], x1 = sw->floats[1], y0 = sw->floats[2], y1 = sw->floats[3];
+  if (std::abs(r(0, 1)) > 1e-9 * r(0, 0))
+    d_.warning(Group::Unsupported, c.loc, "camera",
+               fmt::format("the camera transform shears the image (x += {:.4g} y): no Mitsuba camera does that; the shear is dropped",
+                           r(0, 1) / r(0, 0)));
+  const double sx = r(0, 0) / r(2, 2), sy = r(1, 1) / r(2, 2), ox = r(0, 2) / (r(2, 2) * t), oy = r(1, 2) / (r(2, 2) * t);
+  const std::vector<float> w{float(sx * x0 + ox), float(sx * x1 + ox), float(sy * y0 + oy), float(sy * y1 + oy)};
+  c.params.set(ParamList::make_typed(ParamType::Float, "screenwindow", w, c.loc));
+  Mat4 n = c.camera_to_world.start;
+  n.block<3, 3>(0, 0) = q;
+  c.camera_to_world = AnimatedTransform(n, n);
+  d_.note(Group::Approximated, c.loc, "camera",
+          "the camera transform's scale moves into the screen window (Mitsuba's to_world must be a rotation)");
+}
+
 void Converter::camera() {
   if (!s_.render.camera) return;
   Camera& c = *s_.render.camera;
@@ -179,7 +219,8 @@ void Converter::camera() {
   // Time: only animated transforms see it (Mitsuba 0.6's <animation>).
   bool animated = false;
   for_each_transform(s_, [&](const Plugin&, AnimatedTransform& t) { animated |= t.animated(); });
-  if (animated) {
+  // Written when anything moves, or when the scene says it (converting again keeps it).
+  if (animated || in.get("shutteropen") || in.get("shutterclose")) {
     out.add(ParamList::make_float("shutter_open", {float(in.num("shutteropen").value_or(0))}, c.loc));
     out.add(ParamList::make_float("shutter_close", {float(in.num("shutterclose").value_or(1))}, c.loc));
   }
@@ -187,6 +228,7 @@ void Converter::camera() {
   if (c.type == "perspective") {
     const double fov = in.num("fov").value_or(90);
     const double lens = in.num("lensradius").value_or(0);
+    fold_camera_scale(c, fov);
     if (const Param* sw = in.get("screenwindow"); sw && sw->floats.size() == 4) {
       // The screen window in units of tan(fov / 2) of the shorter axis: its width spans the
       // image, so Mitsuba's fov is along x; its center is Mitsuba 3's principal point offset,

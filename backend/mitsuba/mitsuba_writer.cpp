@@ -1,5 +1,8 @@
 #include "backend/mitsuba/mitsuba_writer.hpp"
 
+#include <cmath>
+#include <limits>
+
 #include <fmt/format.h>
 
 #include "ir/matrix_param.hpp"
@@ -97,24 +100,31 @@ class Writer {
       append_float(b_, v[i]);
     }
   }
-  void matrix(const Mat4& m) {
+  // `exact`: in double precision. The camera's to_world is the inverse of pbrt's
+  // world-to-camera matrix; printed at float precision, each conversion back and forth would
+  // move it by an ulp (renderers still read what they read; scenec's own round trips are then
+  // stable: tests/hard_cases_test.sh).
+  void matrix(const Mat4& m, bool exact = false) {
     pad();
     b_ += "<matrix value=\"";
     // Every entry as it is, tiny ones too: reading the file back gives the same matrix.
     for (int r = 0; r < 4; ++r)
       for (int c = 0; c < 4; ++c) {
         if (r || c) b_ += ' ';
-        append_as_float(b_, m(r, c));
+        // A double within a few ulps of a float value is that value (1.0000000000000002 is 1).
+        const double v = m(r, c);
+        if (exact && std::abs(v - double(float(v))) > 8 * std::numeric_limits<double>::epsilon() * std::abs(v)) append_double(b_, v);
+        else append_as_float(b_, v);
       }
     b_ += "\"/>\n";
   }
-  void transform(std::string_view name, const Mat4& m) {
+  void transform(std::string_view name, const Mat4& m, bool exact = false) {
     pad();
     b_ += "<transform name=\"";
     b_ += name;
     b_ += "\">\n";
     ++indent_;
-    matrix(m);
+    matrix(m, exact);
     --indent_;
     pad();
     b_ += "</transform>\n";
@@ -122,7 +132,7 @@ class Writer {
   // Mitsuba 0.6 animates toWorld with keyframes at the scene's transform times; Mitsuba 3
   // has no <animation>, so the start stands for both there (the version and conversion
   // passes report that before the scene gets here).
-  void to_world(const AnimatedTransform& t, const Mat4& post = Mat4::Identity()) {
+  void to_world(const AnimatedTransform& t, const Mat4& post = Mat4::Identity(), bool exact = false) {
     if (t.animated() && !v3()) {
       pad();
       b_ += fmt::format("<animation name=\"{}\">\n", to_world_name());
@@ -133,7 +143,7 @@ class Writer {
         append_as_float(b_, float(k ? s_.render.shutter_close : s_.render.shutter_open));
         b_ += "\">\n";
         ++indent_;
-        matrix((k ? t.end() : t.start) * post);
+        matrix((k ? t.end() : t.start) * post, exact);
         --indent_;
         pad();
         b_ += "</transform>\n";
@@ -144,7 +154,7 @@ class Writer {
       return;
     }
     if (t.is_identity() && post == Mat4::Identity()) return;
-    transform(to_world_name(), t.start * post);
+    transform(to_world_name(), t.start * post, exact);
   }
   void ref(std::string_view name, std::string_view id) {
     pad();
@@ -283,7 +293,7 @@ class Writer {
     open("sensor", c, {});
     Mat4 flip = Mat4::Identity();
     flip(0, 0) = -1;  // the IR's camera +x is the image right, Mitsuba's the left
-    to_world(c.camera_to_world, flip);
+    to_world(c.camera_to_world, flip, /*exact=*/true);
     if (!c.medium.empty()) ref("exterior", c.medium);
     const RenderOptions& r = s_.render;
     if (r.sampler) {

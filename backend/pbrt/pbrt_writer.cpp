@@ -119,8 +119,20 @@ class Writer {
       }
     *b_ += " ]\n";
   }
+  // Whether two matrices print the same text (matrix() below): a transform that differs
+  // only below float precision is not printed again, so converting the output again gives
+  // the same bytes (a small scene far from the origin, tests/hard_cases_test.sh).
+  static bool prints_alike(const Mat4& a, const Mat4& b) {
+    const double ta = a.cwiseAbs().maxCoeff() * 1e-12, tb = b.cwiseAbs().maxCoeff() * 1e-12;
+    for (int i = 0; i < 16; ++i) {
+      const double x = std::abs(a(i)) <= ta ? 0.0 : a(i), y = std::abs(b(i)) <= tb ? 0.0 : b(i);
+      if (float(x) != float(y)) return false;
+    }
+    return true;
+  }
   void set_transform(const AnimatedTransform& t) {
     if (st_.have_ctm && t == st_.ctm) return;
+    if (st_.have_ctm && !t.animated() && !st_.ctm.animated() && prints_alike(t.start, st_.ctm.start)) return;
     if (!t.animated()) {
       if (t.is_identity()) line("Identity");
       else matrix(t.start);

@@ -35,9 +35,11 @@ struct Tracker {
 };
 
 // Greedy matching of shapes by centroid and area, through a grid over centroids.
-std::vector<long> match_shapes(const std::vector<ShapeObservables>& a, const std::vector<ShapeObservables>& b, double size) {
-  // Matched within about 2 % of the scenes' size: farther is another shape (or a gross error).
-  const double cell = std::max(size * 2e-2, 1e-300);
+std::vector<long> match_shapes(const std::vector<ShapeObservables>& a, const std::vector<ShapeObservables>& b, double size,
+                               double reach) {
+  // Matched within about 2 % of the scenes' size, or a few float steps at the largest
+  // coordinate (a small scene far from the origin): farther is another shape.
+  const double cell = std::max({size * 2e-2, reach * 1e-6, 1e-300});
   auto key = [&](const Vec3& c) {
     return std::array<long long, 3>{(long long)std::floor(c.x() / cell), (long long)std::floor(c.y() / cell),
                                     (long long)std::floor(c.z() / cell)};
@@ -60,7 +62,7 @@ std::vector<long> match_shapes(const std::vector<ShapeObservables>& a, const std
           if (it == grid.end()) continue;
           for (size_t j : it->second) {
             if (used[j]) continue;
-            const double d = (a[i].centroid - b[j].centroid).norm() / size + relative(a[i].area, b[j].area);
+                    const double d = (a[i].centroid - b[j].centroid).norm() / size + relative(a[i].area, b[j].area);
             if (relative(a[i].area, b[j].area) < 0.05 && d < best) best = d, pick = long(j);
           }
         }
@@ -123,7 +125,10 @@ DiffReport diff_scenes(const SceneObservables& a, const SceneObservables& b, con
   }
 
   // Shapes, and their materials and emission.
-  const std::vector<long> m = match_shapes(a.shapes, b.shapes, size);
+  double far = 0;  // the largest coordinate: float precision there bounds what can agree
+  for (const auto* s : {&a, &b})
+    for (const ShapeObservables& sh : s->shapes) far = std::max({far, sh.lo.cwiseAbs().maxCoeff(), sh.hi.cwiseAbs().maxCoeff()});
+  const std::vector<long> m = match_shapes(a.shapes, b.shapes, size, far);
   std::vector<bool> b_matched(b.shapes.size(), false);
   size_t material_class_mismatches = 0;
   for (size_t i = 0; i < a.shapes.size(); ++i) {

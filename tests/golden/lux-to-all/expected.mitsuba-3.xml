@@ -18,7 +18,7 @@
         <float name="fov" value="40"/>
         <string name="fov_axis" value="x"/>
         <transform name="to_world">
-            <matrix value="-1 0 0 0 0 0.16439898 0.9863939 -6 0 0.9863939 -0.16439898 2 0 0 0 1"/>
+            <matrix value="-1 0 0 0 0 0.1643989873053573 0.9863939238321437 -6 0 0.9863939238321437 -0.1643989873053573 2 0 0 0 1"/>
         </transform>
         <sampler type="ldsampler">
             <integer name="sample_count" value="64"/>

@@ -10,7 +10,7 @@
         <float name="aperture_radius" value="0.05"/>
         <float name="focus_distance" value="5"/>
         <transform name="to_world">
-            <matrix value="-0.9805807 -0.055347163 -0.18814418 1 0 0.9593508 -0.28221625 2 0.19611613 -0.2767358 -0.94072086 5 0 0 0 1"/>
+            <matrix value="-0.9805806756909201 -0.05534716228536823 -0.18814417367671946 1 0 0.9593508129463825 -0.2822162605150792 2 0.19611613513818404 -0.2767358114268411 -0.9407208683835973 5 0 0 0 1"/>
         </transform>
         <sampler type="multijitter">
             <integer name="sample_count" value="32"/>
