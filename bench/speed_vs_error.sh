@@ -1,0 +1,165 @@
+#!/usr/bin/env bash
+# Speed against error (issue #6): every scene of corpus/ and of ../shared/corpus (when
+# present) converted to each other format; the conversion's wall time, and `scenec diff` of
+# the source and the output (largest relative difference over every quantity but film size
+# and material class; material classes that differ and items on one side only are counted
+# apart). Bitterli's Mitsuba scenes are also diffed against his own pbrt files.
+# Writes bench/results/speed-vs-error.{csv,md,svg}; asserts nothing.
+#   bash bench/speed_vs_error.sh [MAX_SCENES]
+set -u
+top=$(cd "$(dirname "$0")/.." && pwd)
+scenec="$top/build/scenec"
+out="$top/bench/results"
+max=${1:-100000}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+mkdir -p "$out"
+csv="$out/speed-vs-error.csv"
+echo "scene,from,to,seconds,input_bytes,max_error,worst_quantity,material_mismatches,unmatched,diff_exit" >"$csv"
+
+# The figures of one diff report (our JSON: one quantity per line).
+figures() {
+  awk '
+    /"quantity":/ {
+      q = $0; sub(/.*"quantity": "/, "", q); sub(/".*/, "", q)
+      e = $0; sub(/.*"error": /, "", e); sub(/,.*/, "", e)
+      if (q == "material class") { mm = e + 0; next }
+      if (q == "film size") next
+      if (e == "null") e = 1e30
+      if (e + 0 > worst) { worst = e + 0; wq = q }
+    }
+    /"only_in_a": \[/ { n = gsub(/", "/, "&"); if ($0 ~ /\[\]/) n = -1; un += n + 1 }
+    /"only_in_b": \[/ { n = gsub(/", "/, "&"); if ($0 ~ /\[\]/) n = -1; un += n + 1 }
+    END { printf "%.3g,%s,%d,%d", worst + 0, wq, mm, un }' "$1"
+}
+
+format_of() {
+  case $1 in
+    *.xml) grep -q 'version="0\.' "$1" && echo mitsuba-0.6 || echo mitsuba-3 ;;
+    *.lxs) echo lux ;;
+    *) echo pbrt ;;
+  esac
+}
+
+scenes() {
+  find "$top/corpus" -name '*.pbrt'
+  if [ -d "$top/../shared/corpus" ]; then
+    find "$top/../shared/corpus" \( -name '*.pbrt' -o -name '*.lxs' \) | while read -r f; do grep -q WorldBegin "$f" && echo "$f"; done
+    find "$top/../shared/corpus" -name '*.xml' | while read -r f; do grep -q '<scene' "$f" && echo "$f"; done
+  fi
+}
+
+n=0
+while IFS= read -r f; do
+  n=$((n + 1))
+  [ "$n" -gt "$max" ] && break
+  from=$(format_of "$f")
+  for t in pbrt-v3 pbrt-v4 mitsuba-3 mitsuba-0.6 lux; do
+    [ "$from" = "$t" ] && continue
+    ext=pbrt
+    case $t in mitsuba*) ext=xml ;; lux) ext=lxs ;; esac
+    o="$tmp/$n-$t/scene.$ext"
+    s=$(date +%s%N)
+    timeout 120 "$scenec" "$f" --to "$t" -o "$o" -q >/dev/null 2>&1
+    e=$(date +%s%N)
+    [ -f "$o" ] || continue
+    timeout 120 "$scenec" diff "$f" "$o" --json >"$tmp/d.json" 2>/dev/null
+    rc=$?
+    rel=${f#"$top/"}
+    echo "\"$rel\",$from,$t,$(awk -v a="$s" -v b="$e" 'BEGIN{printf "%.4f", (b - a) / 1e9}'),$(stat -c %s "$f"),$(figures "$tmp/d.json"),$rc" >>"$csv"
+    rm -rf "$tmp/$n-$t"
+  done
+done < <(scenes | sort)
+
+# Bitterli's own pairs: our Mitsuba -> pbrt-v4 against his pbrt file.
+pairs="$out/bitterli-pairs.csv"
+echo "scene,max_error_ours_vs_his,worst_quantity,material_mismatches,unmatched" >"$pairs"
+b="$top/../shared/corpus/bitterli-pbr_scene_converter/test_files"
+if [ -d "$b" ]; then
+  for m in "$b"/mitsuba/*.xml; do
+    p="$b/pbrt/$(basename "$m" .xml).pbrt"
+    [ -f "$p" ] || continue
+    "$scenec" "$m" --to pbrt-v4 -o "$tmp/pair/ours.pbrt" -q >/dev/null 2>&1 || continue
+    "$scenec" diff "$tmp/pair/ours.pbrt" "$p" --json >"$tmp/d.json" 2>/dev/null
+    echo "$(basename "$m" .xml),$(figures "$tmp/d.json")" >>"$pairs"
+  done
+fi
+
+# Trades between speed and fidelity that scenec offers: inline meshes kept in the text
+# (default) or moved to binary PLY files, on a generated mesh scene and the Cornell box.
+trades="$out/trades.csv"
+echo "scene,mesh_format,seconds,output_bytes,max_error" >"$trades"
+"$top/build/bench/gen_scenes" meshes "$tmp/meshes.pbrt" 20 >/dev/null 2>&1
+for f in "$tmp/meshes.pbrt" "$top/corpus/cornell-v3/cornell.pbrt"; do
+  for mf in keep ply; do
+    s=$(date +%s%N)
+    "$scenec" "$f" --to pbrt-v4 -o "$tmp/trade-$mf/scene.pbrt" --mesh-format=$mf --ply-min-triangles 0 -q >/dev/null 2>&1
+    e=$(date +%s%N)
+    bytes=$(du -sb "$tmp/trade-$mf" | cut -f1)
+    "$scenec" diff "$f" "$tmp/trade-$mf/scene.pbrt" --json >"$tmp/d.json" 2>/dev/null
+    echo "$(basename "$f"),$mf,$(awk -v a="$s" -v b="$e" 'BEGIN{printf "%.4f", (b - a) / 1e9}'),$bytes,$(figures "$tmp/d.json" | cut -d, -f1)" >>"$trades"
+    rm -rf "$tmp/trade-$mf"
+  done
+done
+
+# The Markdown summary: per direction, how many, median time, median and worst error.
+awk -F, 'NR > 1 {
+    k = $2 " → " $3; c[k]++; t[k, c[k]] = $4; er[k, c[k]] = $6; mm[k] += $8; un[k] += $9; tt[k] += $4
+    if ($6 + 0 > w[k]) { w[k] = $6 + 0; wn[k] = $1 " (" $7 ")" }
+  }
+  function median(arr, k, n,   i, j, v, x) { for (i = 1; i <= n; ++i) v[i] = arr[k, i] + 0
+    for (i = 2; i <= n; ++i) { x = v[i]; for (j = i - 1; j > 0 && v[j] > x; --j) v[j + 1] = v[j]; v[j + 1] = x }
+    return n % 2 ? v[(n + 1) / 2] : (v[n / 2] + v[n / 2 + 1]) / 2 }
+  END {
+    print "| direction | scenes | total s | median s | median error | largest error (where) | material classes differing | items on one side |"
+    print "|---|---|---|---|---|---|---|---|"
+    for (k in c) printf "| %s | %d | %.2f | %.4f | %.2g | %.2g %s | %d | %d |\n", k, c[k], tt[k], median(t, k, c[k]), median(er, k, c[k]), w[k], wn[k], mm[k], un[k]
+  }' "$csv" | sort >"$out/speed-vs-error.md.body"
+{
+  echo "# Speed against error"
+  echo
+  echo "Generated by \`bash bench/speed_vs_error.sh\` ($(date -u +%Y-%m-%d), $(nproc) cores). Time: the conversion's wall time."
+  echo "Error: \`scenec diff\` of source and output, the largest relative difference over every quantity"
+  echo "(lengths per scene size, angles in radians) except film size and material class, which are counted apart"
+  echo "with the items found on one side only. Rows per direction; every run is in speed-vs-error.csv."
+  echo
+  head -2 "$out/speed-vs-error.md.body" | tail -0
+  grep '^| direction' "$out/speed-vs-error.md.body"
+  grep '^|---' "$out/speed-vs-error.md.body"
+  grep -v '^| direction\|^|---' "$out/speed-vs-error.md.body"
+  echo
+  echo "Bitterli's Mitsuba scenes converted by us against his own pbrt files:"
+  echo
+  echo "| scene | largest error | quantity | material classes differing | items on one side |"
+  echo "|---|---|---|---|---|"
+  tail -n +2 "$pairs" | awk -F, '{ printf "| %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5 }'
+  echo
+  echo "Trades (pbrt → pbrt-v4): inline meshes kept in the scene text (\`--mesh-format=keep\`, the default) or"
+  echo "written as binary PLY files (\`--mesh-format=ply --ply-min-triangles 0\`); the scene a generated one of 20 MB."
+  echo
+  echo "| scene | mesh format | seconds | output bytes | largest error |"
+  echo "|---|---|---|---|---|"
+  tail -n +2 "$trades" | awk -F, '{ printf "| %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5 }'
+} >"$out/speed-vs-error.md"
+rm -f "$out/speed-vs-error.md.body"
+
+# The plot: time against error, log-log, one colour per target.
+awk -F, 'BEGIN {
+    W = 720; H = 480; L = 70; R = 150; T = 30; B = 50
+    col["pbrt-v3"] = "#1f77b4"; col["pbrt-v4"] = "#2ca02c"; col["mitsuba-3"] = "#d62728"; col["mitsuba-0.6"] = "#ff7f0e"; col["lux"] = "#9467bd"
+    printf "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%d\" height=\"%d\" font-family=\"sans-serif\" font-size=\"12\">\n", W, H
+    printf "<rect width=\"%d\" height=\"%d\" fill=\"white\"/>\n", W, H
+    x0 = -3; x1 = 2; y0 = -12; y1 = 1  # log10 seconds, log10 error (0 plotted at 1e-12)
+    for (e = x0; e <= x1; ++e) { x = L + (e - x0) / (x1 - x0) * (W - L - R); printf "<line x1=\"%g\" y1=\"%d\" x2=\"%g\" y2=\"%d\" stroke=\"#ddd\"/><text x=\"%g\" y=\"%d\" text-anchor=\"middle\">1e%d s</text>\n", x, T, x, H - B, x, H - B + 18, e }
+    for (e = y0; e <= y1; e += 2) { y = H - B - (e - y0) / (y1 - y0) * (H - T - B); printf "<line x1=\"%d\" y1=\"%g\" x2=\"%d\" y2=\"%g\" stroke=\"#ddd\"/><text x=\"%d\" y=\"%g\" text-anchor=\"end\">1e%d</text>\n", L, y, W - R, y, L - 6, y + 4, e }
+    printf "<text x=\"%d\" y=\"%d\" text-anchor=\"middle\">conversion time</text>\n", (L + W - R) / 2, H - 10
+    printf "<text x=\"15\" y=\"%d\" transform=\"rotate(-90 15 %d)\" text-anchor=\"middle\">largest relative difference (scenec diff)</text>\n", H / 2, H / 2
+    i = 0; for (k in col) { printf "<circle cx=\"%d\" cy=\"%d\" r=\"4\" fill=\"%s\"/><text x=\"%d\" y=\"%d\">%s</text>\n", W - R + 20, T + 20 + 20 * i, col[k], W - R + 30, T + 24 + 20 * i, k; ++i }
+  }
+  NR > 1 {
+    t = $4 + 0; e = $6 + 0; if (t < 1e-3) t = 1e-3; if (e < 1e-12) e = 1e-12; if (e > 10) e = 10
+    x = L + (log(t) / log(10) - x0) / (x1 - x0) * (W - L - R); y = H - B - (log(e) / log(10) - y0) / (y1 - y0) * (H - T - B)
+    printf "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"2.5\" fill=\"%s\" fill-opacity=\"0.6\"/>\n", x, y, col[$3]
+  }
+  END { print "</svg>" }' "$csv" >"$out/speed-vs-error.svg"
+echo "wrote $csv, $out/speed-vs-error.md, $out/speed-vs-error.svg ($(($(wc -l <"$csv") - 1)) runs)"
