@@ -94,6 +94,14 @@ void upgrade_material(Material& m, Scene& s, DiagnosticEngine& d) {
     e.retype("coateddiffuse");
     to_reflectance();
     upgrade_roughness(e, {{"uroughness", 0.1f}, {"vroughness", 0.1f}});
+    // pbrt-v3's Ks is the coat's reflectance at normal incidence: a uniform Ks is the coat of
+    // eta = (1 + √Ks) / (1 − √Ks), the inverse of the downgrade's Ks = ((eta − 1)/(eta + 1))².
+    const auto ks = e.constant("Ks");
+    if (!e.get("eta") && ks && *ks > 0 && *ks < 1) {
+      const float r = std::sqrt(*ks);
+      e.params().erase("Ks");
+      e.params().add(ParamList::make_float("eta", {(1 + r) / (1 - r)}, m.loc));
+    }
     e.drop("Ks", 1.f, "the coating's reflectance follows from its eta in pbrt-v4");
     if (!e.get("eta")) e.params().add(ParamList::make_float("eta", {1.5f}, m.loc));
   } else if (t == "glass") {
