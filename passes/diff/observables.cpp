@@ -171,7 +171,7 @@ MaterialObservables observe_material(const Scene& s, uint32_t index) {
 }
 
 void observe_shape(const Scene& scene, const Shape& sh, const Mat4& to_world, const std::string& folder, const MeshLoader& load,
-                   SceneObservables& out) {
+                   SceneObservables& out, const std::optional<Mat4>& to_world_end = std::nullopt) {
   Soup soup;
   std::string why;
   if (!soup_of(sh, scene, folder, load, soup, why)) {
@@ -202,7 +202,20 @@ void observe_shape(const Scene& scene, const Shape& sh, const Mat4& to_world, co
     weighted += area * (a + b + c) / 3;
     normal += n / 2;
   }
+  if (to_world_end) {  // the same surface under the end transform
+    Vec3 sum = Vec3::Zero();
+    double total = 0;
+    for (size_t i = 0; i + 2 < soup.tri.size(); i += 3) {
+      const Vec3 a = apply(*to_world_end, soup.p[size_t(soup.tri[i])]), b = apply(*to_world_end, soup.p[size_t(soup.tri[i + 1])]),
+                 c = apply(*to_world_end, soup.p[size_t(soup.tri[i + 2])]);
+      const double ar = (b - a).cross(c - a).norm() / 2;
+      sum += ar * (a + b + c) / 3, total += ar;
+    }
+    if (total > 0) o.centroid_end = sum / total;
+  }
   for (const Vec3& p : w) o.lo = o.lo.cwiseMin(p), o.hi = o.hi.cwiseMax(p);
+  const bool mesh = sh.type == "trianglemesh" || sh.type == "plymesh" || sh.type == "bilinearmesh" || sh.type == "loopsubdiv";
+  if (mesh && w.size() <= 200000) o.vertices = std::move(w);
   if (o.area > 0) o.centroid = weighted / o.area;
   o.material = observe_material(scene, sh.material);
   if (sh.area_light != kNone && sh.area_light < scene.area_lights.size()) {
@@ -224,6 +237,7 @@ std::optional<CameraObservables> observe_camera(const Scene& s) {
   c.type = cam.type;
   const Mat4& m = cam.camera_to_world.start;
   c.position = m.block<3, 1>(0, 3);
+  if (cam.camera_to_world.animated()) c.position_end = cam.camera_to_world.end().block<3, 1>(0, 3);
   c.width = s.render.film ? int(num(s.render.film->params, "xresolution", 1280)) : 1280;
   c.height = s.render.film ? int(num(s.render.film->params, "yresolution", 720)) : 720;
   const double a = double(c.width) / std::max(1, c.height);
@@ -274,7 +288,9 @@ LightObservables observe_light(const Light& l) {
 SceneObservables observe(const Scene& scene, const std::string& folder, const MeshLoader& load_mesh) {
   SceneObservables out;
   out.camera = observe_camera(scene);
-  for (const Shape& sh : scene.shapes) observe_shape(scene, sh, sh.object_to_world.start, folder, load_mesh, out);
+  for (const Shape& sh : scene.shapes)
+    observe_shape(scene, sh, sh.object_to_world.start, folder, load_mesh, out,
+                  sh.object_to_world.animated() ? std::optional<Mat4>(sh.object_to_world.end()) : std::nullopt);
   size_t expanded = 0;
   for (const Instance& in : scene.instances) {
     if (in.object >= scene.objects.size()) continue;

@@ -16,6 +16,7 @@ namespace scenec {
 struct CameraObservables {
   std::string type;
   Vec3 position = Vec3::Zero();
+  std::optional<Vec3> position_end;  // an animated camera's position at the shutter's close
   // Primary ray directions (perspective) or origins (orthographic) at a 9×9 grid of image
   // points from the top-left to the bottom-right pixel centre region, row by row.
   std::vector<Vec3> rays;
@@ -35,11 +36,15 @@ struct ShapeObservables {
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  // world bounds
   double area = 0;
   Vec3 centroid = Vec3::Zero();  // area-weighted
+  std::optional<Vec3> centroid_end;  // animated: the centroid under the end transform
   // Area lights: the area-weighted mean of the emitting side's world normal (zero for a
   // two-sided emitter), the radiance luminance and the power L·A·π (×2 two-sided).
   bool emits = false;
   Vec3 emit_normal = Vec3::Zero();
   double radiance = 0, power = 0;
+  // World-space vertices of a mesh (trianglemesh, plymesh, bilinearmesh) up to 200,000,
+  // compared one by one when both scenes have the same count (meshes correspond).
+  std::vector<Vec3> vertices;
   MaterialObservables material;
   bool exact = true;  // false: the surface was tessellated for the figures
 };

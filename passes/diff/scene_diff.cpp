@@ -114,6 +114,9 @@ DiffReport diff_scenes(const SceneObservables& a, const SceneObservables& b, con
     const CameraObservables &ca = *a.camera, &cb = *b.camera;
     if (ca.type != cb.type) r.notes.push_back(fmt::format("camera: \"{}\" vs \"{}\"", ca.type, cb.type));
     track("camera position", "scene size", tol).add((ca.position - cb.position).norm() / size, "camera");
+    if (ca.position_end || cb.position_end)
+      track("camera position at shutter close", "scene size", tol)
+          .add((ca.position_end.value_or(ca.position) - cb.position_end.value_or(cb.position)).norm() / size, "camera");
     track("film size", "pixels", 0).add(std::abs(ca.width - cb.width) + std::abs(ca.height - cb.height), "film");
     Tracker& rays = ca.type == "orthographic" ? track("camera ray origins", "scene size", tol) : track("camera ray angle", "radians", tol);
     if (ca.rays.size() == cb.rays.size())
@@ -144,6 +147,30 @@ DiffReport diff_scenes(const SceneObservables& a, const SceneObservables& b, con
     track("shape bounds", "scene size", tol).add(std::max((sa.lo - sb.lo).cwiseAbs().maxCoeff(), (sa.hi - sb.hi).cwiseAbs().maxCoeff()) / size, name);
     track("shape area", "relative", tol).add(relative(sa.area, sb.area), name);
     track("shape centroid", "scene size", tol).add((sa.centroid - sb.centroid).norm() / size, name);
+    if (sa.centroid_end || sb.centroid_end)
+      track("shape centroid at shutter close", "scene size", tol)
+          .add((sa.centroid_end.value_or(sa.centroid) - sb.centroid_end.value_or(sb.centroid)).norm() / size, name);
+    if (!sa.vertices.empty() && sa.vertices.size() == sb.vertices.size()) {
+      // Vertex by vertex; where the order differs (a quad written from another corner), the
+      // farthest any vertex is from its nearest counterpart, both ways, for small meshes.
+      const auto& va = sa.vertices;
+      const auto& vb = sb.vertices;
+      double e = 0;
+      for (size_t k = 0; k < va.size(); ++k) e = std::max(e, (va[k] - vb[k]).norm());
+      if (e > tol * size && va.size() <= 4096) {
+        auto nearest = [](const std::vector<Vec3>& from, const std::vector<Vec3>& to) {
+          double worst = 0;
+          for (const Vec3& p : from) {
+            double best = INFINITY;
+            for (const Vec3& q : to) best = std::min(best, (p - q).squaredNorm());
+            worst = std::max(worst, best);
+          }
+          return std::sqrt(worst);
+        };
+        e = std::max(nearest(va, vb), nearest(vb, va));
+      }
+      track("mesh vertices", "scene size", tol).add(e / size, name);
+    }
     if (sa.emits || sb.emits) {
       if (sa.emits != sb.emits) {
         (sa.emits ? r.only_a : r.only_b).push_back("emission of " + name);

@@ -127,3 +127,18 @@ TEST_CASE("the report prints as a table and as JSON") {
   CHECK(j.find("\"agree\": false") != std::string::npos);
   CHECK(j.find("\"quantity\": \"camera ray angle\"") != std::string::npos);
 }
+
+TEST_CASE("mesh vertices: compared one by one, or nearest-first when the order differs") {
+  // The floor quad written from another corner: the same surface.
+  std::string rotated = kWorld;
+  const std::string floor = "\"integer indices\" [ 0 1 2 0 2 3 ] \"point3 P\" [ -1 0 -1  1 0 -1  1 0 1  -1 0 1 ]";
+  rotated.replace(rotated.find(floor), floor.size(), "\"integer indices\" [ 0 1 2 0 2 3 ] \"point3 P\" [ 1 0 -1  1 0 1  -1 0 1  -1 0 -1 ]");
+  DiffReport r = compare(kCamera + kWorld, kCamera + rotated);
+  CHECK(error_of(r, "mesh vertices") == 0);
+  CHECK(r.ok());
+  // One corner pulled in by 0.05: area and centroid move a little, the vertex by 0.05.
+  std::string moved = kWorld;
+  moved.replace(moved.find(floor), floor.size(), "\"integer indices\" [ 0 1 2 0 2 3 ] \"point3 P\" [ -1 0 -1  1 0 -1  0.95 0 1  -1 0 1 ]");
+  r = compare(kCamera + kWorld, kCamera + moved, 0.1);
+  CHECK(error_of(r, "mesh vertices") * r.scene_size == doctest::Approx(0.05).epsilon(1e-6));
+}
