@@ -113,7 +113,10 @@ DiffReport diff_scenes(const SceneObservables& a, const SceneObservables& b, con
   if (a.camera && b.camera) {
     const CameraObservables &ca = *a.camera, &cb = *b.camera;
     if (ca.type != cb.type) r.notes.push_back(fmt::format("camera: \"{}\" vs \"{}\"", ca.type, cb.type));
-    track("camera position", "scene size", tol).add((ca.position - cb.position).norm() / size, "camera");
+    // An orthographic camera's position is no observable (an off-center window is the same
+    // view from a camera moved in its plane): its ray origins are compared instead.
+    if (ca.type != "orthographic" || cb.type != "orthographic")
+      track("camera position", "scene size", tol).add((ca.position - cb.position).norm() / size, "camera");
     if (ca.position_end || cb.position_end)
       track("camera position at shutter close", "scene size", tol)
           .add((ca.position_end.value_or(ca.position) - cb.position_end.value_or(cb.position)).norm() / size, "camera");
