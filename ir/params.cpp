@@ -41,6 +41,12 @@ bool param_type_is_numeric(ParamType t) {
   return t != ParamType::Bool && t != ParamType::String && t != ParamType::Texture;
 }
 
+const Param* ParamList::peek(std::string_view name) const {
+  for (auto& p : items_)
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
 const Param* ParamList::find(std::string_view name) const {
   for (auto& p : items_)
     if (p.name == name) {

@@ -55,6 +55,9 @@ class ParamList {
   Param* find(std::string_view name);
   const Param* find(std::string_view name, ParamType type) const;
   bool has(std::string_view name) const { return find(name) != nullptr; }
+  // The same lookup without marking the parameter used: for passes that observe a scene
+  // (the environment-map marks, scenec diff) and must not change what is reported unused.
+  const Param* peek(std::string_view name) const;
 
   std::optional<float> get_float(std::string_view name) const;
   std::optional<int32_t> get_int(std::string_view name) const;

@@ -4,15 +4,9 @@ namespace scenec {
 
 namespace {
 
-// Looks without marking the parameter used: the conversion passes decide what is reported.
-const Param* peek(const ParamList& params, std::string_view name) {
-  for (const Param& q : params.items())
-    if (q.name == name) return &q;
-  return nullptr;
-}
-
+// A number looked at without marking it used: the conversion passes decide what is reported.
 float peek_float(const ParamList& params, std::string_view name, float def) {
-  const Param* q = peek(params, name);
+  const Param* q = params.peek(name);
   if (q && !q->floats.empty()) return q->floats[0];
   if (q && !q->ints.empty()) return float(q->ints[0]);
   return def;
@@ -34,14 +28,14 @@ void mark_environment_maps(PassContext& ctx) {
     const bool is_env = mitsuba ? l.type == "envmap" : (l.type == "infinite" || l.type == "infinitesample" || l.type == "exinfinite");
     if (!is_env) continue;
     const char* file = mitsuba || d == Dialect::PbrtV4 ? "filename" : "mapname";
-    const Param* f = peek(l.params, file);
-    if (!f && d == Dialect::PbrtV4) f = peek(l.params, "mapname");  // read as v4 from an ambiguous file
-    if (!f && d == Dialect::PbrtV3) f = peek(l.params, "filename");
+    const Param* f = l.params.peek(file);
+    if (!f && d == Dialect::PbrtV4) f = l.params.peek("mapname");  // read as v4 from an ambiguous file
+    if (!f && d == Dialect::PbrtV3) f = l.params.peek("filename");
     if (!f || f->strings.empty() || f->strings[0].empty()) continue;
     l.env_mapping = env_mapping_read_by(d);
     l.env_gamma = env_gamma_read_by(d);
     if (d == Dialect::Lux) {
-      const Param* mp = peek(l.params, "mapping");
+      const Param* mp = l.params.peek("mapping");
       const std::string m = mp && !mp->strings.empty() ? mp->strings[0] : "latlong";
       l.env_mapping = m == "angular" ? EnvMapping::LuxAngular : m == "vcross" ? EnvMapping::LuxVCross : EnvMapping::Equirect;
       l.env_gamma = peek_float(l.params, "gamma", 1);

@@ -19,21 +19,15 @@ double luminance(const std::vector<float>& rgb) {
   return 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2];
 }
 
-// A looked-up parameter without marking it used (observing changes nothing).
-const Param* peek(const ParamList& p, std::string_view name) {
-  for (const Param& q : p.items())
-    if (q.name == name) return &q;
-  return nullptr;
-}
 double num(const ParamList& p, std::string_view name, double def) {
-  const Param* q = peek(p, name);
+  const Param* q = p.peek(name);
   if (q && !q->floats.empty()) return q->floats[0];
   if (q && !q->ints.empty()) return q->ints[0];
   return def;
 }
 // An rgb/spectrum value as a luminance (a blackbody or named spectrum counts as unknown: 0).
 std::optional<double> colour(const ParamList& p, std::string_view name) {
-  const Param* q = peek(p, name);
+  const Param* q = p.peek(name);
   if (!q) return std::nullopt;
   if (q->type == ParamType::Rgb || q->type == ParamType::Float) return luminance(q->floats);
   return 0.0;
@@ -66,11 +60,11 @@ bool soup_of(const Shape& sh, const Scene& scene, const std::string& folder, con
   const ParamList& q = sh.params;
   const std::string& t = sh.type;
   auto floats = [&](std::string_view n) -> const std::vector<float>* {
-    const Param* x = peek(q, n);
+    const Param* x = q.peek(n);
     return x ? &x->floats : nullptr;
   };
   auto ints = [&](std::string_view n) -> const std::vector<int32_t>* {
-    const Param* x = peek(q, n);
+    const Param* x = q.peek(n);
     return x ? &x->ints : nullptr;
   };
   auto mesh = [&](const std::vector<float>& P, const std::vector<int32_t>* idx, const std::vector<float>* N, int per_face) {
@@ -102,7 +96,7 @@ bool soup_of(const Shape& sh, const Scene& scene, const std::string& folder, con
     return mesh(*floats("P"), ints("indices"), nullptr, 4);
   }
   if (t == "plymesh") {
-    const Param* f = peek(q, "filename");
+    const Param* f = q.peek("filename");
     if (!f || f->strings.empty()) return (why = "no filename", false);
     for (const MeshAsset& m : scene.mesh_assets)
       if (m.path == f->strings[0]) return mesh(m.P, &m.indices, &m.N, 3);
@@ -146,7 +140,7 @@ MaterialObservables observe_material(const Scene& s, uint32_t index) {
   const Material& mat = s.materials[index];
   m.type = mat.type;
   const bool remap = [&] {
-    const Param* q = peek(mat.params, "remaproughness");
+    const Param* q = mat.params.peek("remaproughness");
     return !(q && !q->ints.empty() && q->ints[0] == 0);
   }();
   for (const Param& q : mat.params.items()) {
@@ -220,7 +214,7 @@ void observe_shape(const Scene& scene, const Shape& sh, const Mat4& to_world, co
   o.material = observe_material(scene, sh.material);
   if (sh.area_light != kNone && sh.area_light < scene.area_lights.size()) {
     const AreaLight& al = scene.area_lights[sh.area_light];
-    const Param* two = peek(al.params, "twosided");
+    const Param* two = al.params.peek("twosided");
     const bool twosided = two && !two->ints.empty() && two->ints[0] != 0;
     o.emits = true;
     o.emit_normal = twosided || o.area == 0 ? Vec3::Zero() : Vec3(normal / o.area);
@@ -242,7 +236,7 @@ std::optional<CameraObservables> observe_camera(const Scene& s) {
   c.height = s.render.film ? int(num(s.render.film->params, "yresolution", 720)) : 720;
   const double a = double(c.width) / std::max(1, c.height);
   double x0 = a > 1 ? -a : -1, x1 = -x0, y0 = a > 1 ? -1 : -1 / a, y1 = -y0;
-  if (const Param* sw = peek(cam.params, "screenwindow"); sw && sw->floats.size() == 4)
+  if (const Param* sw = cam.params.peek("screenwindow"); sw && sw->floats.size() == 4)
     x0 = sw->floats[0], x1 = sw->floats[1], y0 = sw->floats[2], y1 = sw->floats[3];
   const bool ortho = cam.type == "orthographic";
   const double t = std::tan(num(cam.params, "fov", 90) * kPi / 360);
@@ -261,7 +255,7 @@ LightObservables observe_light(const Light& l) {
   const Mat4& m = l.light_to_world.start;
   const ParamList& q = l.params;
   auto point = [&](std::string_view n, const Vec3& def) {
-    const Param* x = peek(q, n);
+    const Param* x = q.peek(n);
     return x && x->floats.size() == 3 ? Vec3(x->floats[0], x->floats[1], x->floats[2]) : def;
   };
   const double scale = num(q, "scale", 1);
@@ -275,7 +269,7 @@ LightObservables observe_light(const Light& l) {
     o.direction = (m.block<3, 3>(0, 0) * (point("to", Vec3::Zero()) - point("from", Vec3(0, 0, 1)))).normalized();
     o.strength = colour(q, "L").value_or(1.0) * scale;
   } else if (l.type == "infinite") {
-    const bool map = peek(q, "filename") != nullptr;
+    const bool map = q.peek("filename") != nullptr;
     o.kind = map ? "infinite-map" : "infinite";
     o.strength = map ? scale : colour(q, "L").value_or(1.0) * scale;
     for (int k = 0; k < 3; ++k) o.axes[size_t(k)] = (m.block<3, 3>(0, 0) * Vec3::Unit(k)).normalized();
