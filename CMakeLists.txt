@@ -117,6 +117,7 @@ add_executable(scenec
   driver/pipeline.cpp
   driver/conversion_steps.cpp
   driver/streamed_conversion.cpp
+  driver/window_merge.cpp
   driver/support_table.cpp
   driver/asset_files.cpp
   driver/progress_line.cpp

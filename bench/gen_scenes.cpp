@@ -1,8 +1,12 @@
 // Generates the benchmark scenes of issue #2 (deterministic, no randomness beyond a fixed LCG):
 //   meshes  ~SIZE MB of pbrt-v3 inline triangle meshes, numbers printed as real exporters do
 //           (%g, %.9g, Windows three-digit exponents), half the meshes on one line each;
-//   blocks  N small blocks: AttributeBegin, Translate/Rotate/Scale, Material, Shape sphere.
+//   blocks  N small blocks: AttributeBegin, Translate/Rotate/Scale, Material, Shape sphere;
+//   objs    a Mitsuba 3 scene of ~SIZE MB of OBJ meshes, written next to it (OUT-N.obj):
+//           the meshes a conversion from Mitsuba reads itself (issue #5: only the largest
+//           may be held at once).
 // Usage: gen_scenes meshes OUT.pbrt [SIZE_MB=300] | gen_scenes blocks OUT.pbrt [N=100000]
+//        | gen_scenes objs OUT.xml [SIZE_MB=100]
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -90,13 +94,39 @@ void blocks(std::FILE* f, long n) {
   std::fputs("WorldEnd\n", f);
 }
 
+void objs(std::FILE* f, const std::string& out, double size_mb) {
+  std::fputs("<scene version=\"3.0.0\">\n  <sensor type=\"perspective\"><float name=\"fov\" value=\"45\"/></sensor>\n", f);
+  const std::string stem = out.substr(0, out.rfind('.'));
+  const std::string base = stem.substr(stem.rfind('/') + 1);
+  uint64_t written = 0;
+  for (int mesh = 0; written < uint64_t(size_mb * 1e6); ++mesh) {
+    const std::string name = stem + "-" + std::to_string(mesh) + ".obj";
+    std::FILE* o = std::fopen(name.c_str(), "wb");
+    if (!o) { std::perror(name.c_str()); std::exit(3); }
+    const int grid = 150;
+    const double ox = uniform() * 100 - 50, oz = uniform() * 100 - 50;
+    for (int j = 0; j <= grid; ++j)
+      for (int i = 0; i <= grid; ++i) {
+        const double x = ox + i * 0.05, z = oz + j * 0.05;
+        std::fprintf(o, "v %.7g %.7g %.7g\nvt %g %g\n", x, 0.5 * std::sin(x) * std::cos(z), z, double(i) / grid, double(j) / grid);
+      }
+    for (int j = 0; j < grid; ++j)
+      for (int i = 0; i < grid; ++i) {
+        const int a = j * (grid + 1) + i + 1, b = a + 1, c = a + grid + 1, d = c + 1;
+        std::fprintf(o, "f %d/%d %d/%d %d/%d %d/%d\n", a, a, b, b, d, d, c, c);  // quads: the reader splits them
+      }
+    written += uint64_t(std::ftell(o));
+    std::fclose(o);
+    std::fprintf(f, "  <shape type=\"obj\"><string name=\"filename\" value=\"%s-%d.obj\"/></shape>\n", base.c_str(), mesh);
+  }
+  std::fputs("</scene>\n", f);
+}
+
 }  // namespace
-
-
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: gen_scenes meshes OUT [SIZE_MB] | gen_scenes blocks OUT [N]\n");
+    std::fprintf(stderr, "usage: gen_scenes meshes OUT [SIZE_MB] | gen_scenes blocks OUT [N] | gen_scenes objs OUT.xml [SIZE_MB]\n");
     return 2;
   }
   std::FILE* f = std::fopen(argv[2], "wb");
@@ -104,6 +134,7 @@ int main(int argc, char** argv) {
   std::string kind = argv[1];
   if (kind == "meshes") meshes(f, argc > 3 ? std::atof(argv[3]) : 300);
   else if (kind == "blocks") blocks(f, argc > 3 ? std::atol(argv[3]) : 100000);
+  else if (kind == "objs") objs(f, argv[2], argc > 3 ? std::atof(argv[3]) : 100);
   else { std::fprintf(stderr, "unknown kind %s\n", argv[1]); return 2; }
   std::fclose(f);
   return 0;

@@ -47,8 +47,24 @@ for scene in meshes blocks; do
     rm -rf "$work/ply"
     read -r t m < <(run "$b/scenec" "$f" --to pbrt-v4 -o "$work/ply/$scene-v4.pbrt" --mesh-format=ply -q)
     row "v3 -> v4, meshes to binary PLY" "<= 1.5" "$t" "$m"
+    # Mitsuba reads no inline meshes: every mesh becomes a PLY file. Window by window the
+    # memory is that of a window; whole, that of every mesh.
+    rm -rf "$work/m3"
+    read -r t m < <(run "$b/scenec" "$f" --to mitsuba-3 -o "$work/m3/$scene.xml" -q)
+    row "v3 -> Mitsuba 3 (PLY), streamed" "" "$t" "$m"
+    rm -rf "$work/m3"
+    read -r t m < <(run "$b/scenec" "$f" --to mitsuba-3 -o "$work/m3/$scene.xml" -q --stream-window 0)
+    row "v3 -> Mitsuba 3 (PLY), whole" "" "$t" "$m"
   fi
 done
+# Meshes that a conversion from Mitsuba reads itself (OBJ): each is written as PLY and
+# freed as it comes, so only the largest is held.
+mkdir -p "$work/objs"
+[ -s "$work/objs/objs.xml" ] || "$b/bench/gen_scenes" objs "$work/objs/objs.xml" "$((mesh_mb / 3))"
+mb=$(du -sm "$work/objs" | cut -f1)
+rm -rf "$work/objs-out"
+read -r t m < <(run "$b/scenec" "$work/objs/objs.xml" --to pbrt-v4 -o "$work/objs-out/objs.pbrt" -q)
+printf '%-8s %-34s %9.3f %9.1f %11.1f %9s %8s\n' objs "Mitsuba 3 OBJ ($mb MB) -> v4 PLY" "$t" "$(awk "BEGIN{print $mb/$t}")" "$m" "" ""
 echo "Memory target: text to text below the input's size (pbrt --upgrade: 1.6x on meshes)."
 echo
 echo "Phases of v3 -> v4 (--time-passes), meshes:"

@@ -33,18 +33,22 @@ namespace scenec {
 namespace fs = std::filesystem;
 
 void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, Dialect source, SourceManager& sm,
-                           const fs::path& input, const fs::path& out_path) {
+                           const fs::path& input, const fs::path& out_path, PassStage stage) {
   const bool writing = !o.lint && !o.emit_ir;
+  // A streamed conversion's passes: pbrt to Mitsuba splits before "pbrt-to-mitsuba"; pbrt
+  // to pbrt runs everything per window (and nothing after).
+  const bool per_window = stage != PassStage::Merged;
+  if (stage == PassStage::Merged && !is_mitsuba_target(o)) return;
   const Dialect input_dialect = source;
   // How the source renderer reads its environment maps, before any pass renames them.
-  if (o.to && !o.emit_ir) pm.add("mark-environment-maps", mark_environment_maps);
+  if (o.to && !o.emit_ir && per_window) pm.add("mark-environment-maps", mark_environment_maps);
   // PLY meshes inlined first, in the source's vocabulary (pbrt's and LuxRender's "plymesh").
-  if (o.mesh_format == "inline" && mitsuba_in) {
+  if (o.mesh_format == "inline" && mitsuba_in && per_window) {
     pm.add("inline-ply-meshes", [](PassContext& c) {
       c.diags.warning(Group::Unsupported, {}, "mesh-format",
                       "--mesh-format=inline: a Mitsuba scene's meshes are written as PLY files (inlining them is not done yet)");
     });
-  } else if (o.mesh_format == "inline") {
+  } else if (o.mesh_format == "inline" && per_window) {
     pm.add("inline-ply-meshes", [dir = input.parent_path()](PassContext& c) {
       inline_ply_meshes(c, dir, [](const std::string& path, MeshAsset& m, std::string& err) {
         PlyMesh mesh;
@@ -60,8 +64,10 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
   // LuxRender to another format: first in pbrt-v3's vocabulary (LuxRender grew out of
   // pbrt), then on as a pbrt-v3 scene.
   if (source == Dialect::Lux && o.to && o.to != Format::Lux) {
-    pm.add("check-lux-params", check_and_drop_unread_params);
-    pm.add("lux-to-pbrt", lux_to_pbrt);
+    if (per_window) {
+      pm.add("check-lux-params", check_and_drop_unread_params);
+      pm.add("lux-to-pbrt", lux_to_pbrt);
+    }
     source = Dialect::PbrtV3;
   }
   // pbrt and Mitsuba go to LuxRender through pbrt-v3 (LuxRender grew out of pbrt).
@@ -94,12 +100,17 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
   } else if (is_mitsuba_target(o)) {
     // pbrt -> Mitsuba: in pbrt-v4's vocabulary first, meshes to PLY, then Mitsuba 3's.
     const Dialect t = mitsuba_target(o);
-    add_pbrt_conversion_passes(pm, source, Dialect::PbrtV4, /*legalize=*/false);
-    pm.add("prepare-meshes-for-mitsuba", prepare_meshes_for_mitsuba);
-    PlyPlanOptions po;
-    po.folder = (o.output.empty() ? std::string("scene") : out_path.stem().string()) + "-meshes";
-    po.min_triangles = 0;  // Mitsuba reads no inline meshes
-    pm.add("plan-ply-meshes", [po](PassContext& c) { plan_ply_meshes(c, po); });
+    if (per_window) {
+      add_pbrt_conversion_passes(pm, source, Dialect::PbrtV4, /*legalize=*/false);
+      pm.add("prepare-meshes-for-mitsuba", prepare_meshes_for_mitsuba);
+      PlyPlanOptions po;
+      po.folder = (o.output.empty() ? std::string("scene") : out_path.stem().string()) + "-meshes";
+      po.min_triangles = 0;  // Mitsuba reads no inline meshes
+      pm.add("plan-ply-meshes", [po, next = std::make_shared<size_t>(0)](PassContext& c) {
+        *next = plan_ply_meshes(c, po, *next);
+      });
+    }
+    if (stage == PassStage::Window) return;
     pm.add("pbrt-to-mitsuba", [v3 = source == Dialect::PbrtV3](PassContext& c) { pbrt_to_mitsuba(c, v3); });
     if (t == Dialect::Mitsuba06) pm.add("mitsuba-version", [t](PassContext& c) { convert_mitsuba_version(c, t); });
     check_output(t);
@@ -160,18 +171,23 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
     pm.add("plan-include-files", [&sm](PassContext& c) { plan_include_files(c.scene, sm); });
 }
 
+bool write_mesh_asset(const MeshAsset& m, const fs::path& out_dir, std::vector<std::unique_ptr<OutputSink>>& files,
+                      std::string& err) {
+  std::error_code ec;
+  fs::path p = out_dir / m.path;
+  fs::create_directories(p.parent_path(), ec);
+  auto sink = std::make_unique<OutputSink>();
+  if (!sink->open(p.string(), err)) return (err = p.string() + ": " + err, false);
+  write_ply(m, *sink);
+  if (!sink->close(err)) return (err = p.string() + ": " + err, false);
+  files.push_back(std::move(sink));
+  return true;
+}
+
 bool write_mesh_assets(const Scene& scene, const fs::path& out_dir, std::vector<std::unique_ptr<OutputSink>>& files,
                        std::string& err) {
-  std::error_code ec;
-  for (const MeshAsset& m : scene.mesh_assets) {
-    fs::path p = out_dir / m.path;
-    fs::create_directories(p.parent_path(), ec);
-    auto sink = std::make_unique<OutputSink>();
-    if (!sink->open(p.string(), err)) return (err = p.string() + ": " + err, false);
-    write_ply(m, *sink);
-    if (!sink->close(err)) return (err = p.string() + ": " + err, false);
-    files.push_back(std::move(sink));
-  }
+  for (const MeshAsset& m : scene.mesh_assets)
+    if (!m.released && !write_mesh_asset(m, out_dir, files, err)) return false;  // released: written already
   return true;
 }
 
@@ -212,6 +228,14 @@ PbrtWriteOptions pbrt_write_options(const Options& o, Dialect source_dialect) {
   wo.header_comment = fmt::format("{} scene, converted by scenec {} from {} ({}).", dialect_name(wo.target), SCENEC_VERSION,
                                   fs::path(o.input).filename().string(), dialect_name(source_dialect));
   return wo;
+}
+
+MitsubaWriteOptions mitsuba_write_options(const Options& o, Dialect source_dialect) {
+  MitsubaWriteOptions mo;
+  mo.target = mitsuba_target(o);
+  mo.header_comment = fmt::format("{} scene, converted by scenec {} from {} ({}).", dialect_name(mo.target), SCENEC_VERSION,
+                                  fs::path(o.input).filename().string(), dialect_name(source_dialect));
+  return mo;
 }
 
 }  // namespace scenec

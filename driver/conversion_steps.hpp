@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "backend/output_sink.hpp"
+#include "backend/mitsuba/mitsuba_writer.hpp"
 #include "backend/pbrt/pbrt_writer.hpp"
 #include "driver/options.hpp"
 #include "ir/scene.hpp"
@@ -15,12 +16,22 @@
 
 namespace scenec {
 
+// Which passes: all of them (a whole scene), or those of a streamed conversion: per window,
+// then once over what the windows left. pbrt to pbrt runs everything per window; pbrt to
+// Mitsuba runs the pbrt passes and writes the meshes per window, and converts to Mitsuba
+// once (Mitsuba's XML is one tree: it is printed whole, without the mesh data).
+enum class PassStage { Whole, Window, Merged };
+
 // The passes from the source (pbrt in `source`, or Mitsuba) to what `o` asks for.
 void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, Dialect source, SourceManager& sm,
-                           const std::filesystem::path& input, const std::filesystem::path& out_path);
+                           const std::filesystem::path& input, const std::filesystem::path& out_path,
+                           PassStage stage = PassStage::Whole);
 
 // Writes the meshes passes moved into files (Scene::mesh_assets) under temporary names;
-// the sinks go to `files`, to be published with the scene.
+// the sinks go to `files`, to be published with the scene. Released meshes were written
+// already (write_mesh_asset, as they were planned).
+bool write_mesh_asset(const MeshAsset& mesh, const std::filesystem::path& out_dir,
+                      std::vector<std::unique_ptr<OutputSink>>& files, std::string& error);
 bool write_mesh_assets(const Scene& scene, const std::filesystem::path& out_dir,
                        std::vector<std::unique_ptr<OutputSink>>& files, std::string& error);
 
@@ -33,6 +44,7 @@ std::filesystem::path folder_of(const std::filesystem::path& file);
 Dialect target_dialect(const Options& o, Dialect source);
 
 PbrtWriteOptions pbrt_write_options(const Options& o, Dialect source_dialect);
+MitsubaWriteOptions mitsuba_write_options(const Options& o, Dialect source_dialect);
 
 // --to mitsuba, mitsuba-0.6 or mitsuba-3 ("mitsuba" writes Mitsuba 3).
 bool is_mitsuba_target(const Options& o);

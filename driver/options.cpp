@@ -100,8 +100,8 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
   app.add_option("--ply-min-triangles", o.ply_min_triangles,
                  "with --mesh-format=ply: meshes with fewer triangles stay inline (default 64)");
   app.add_option("--stream-window", o.stream_window,
-                 "pbrt to pbrt: convert the world in windows of N entities, never holding the whole scene "
-                 "(default 4096; 0: read the whole scene first)");
+                 "pbrt to pbrt or Mitsuba: convert the world in windows of N entities, never holding the "
+                 "whole scene's meshes (default 4096; 0: read the whole scene first)");
   app.add_option("--define", defines, "-Dname=value: a Mitsuba scene parameter");
   app.footer(
       "Warnings: -W<group> / -Wno-<group> / -Werror / -Werror=<group>; groups: unsupported, approximated,\n"

@@ -138,7 +138,20 @@ int Run::whole_scene(bool mitsuba_in) {
   PassManager pm;
   add_conversion_passes(pm, o_, mitsuba_in, scene.dialect, sm, input_, out_path_);
   PassContext ctx{scene, diags_};
+  // Every file is written under a temporary name; all are renamed into place only when
+  // every one was written (a failed run leaves nothing behind). Meshes a pass reads from
+  // files of their own (Mitsuba's OBJ and .serialized) are written as they come and freed,
+  // so that only the largest is ever held.
+  std::vector<std::unique_ptr<OutputSink>> files;
+  std::string mesh_error;
+  if (writing)
+    ctx.mesh_planned = [&](MeshAsset& a) {
+      if (!mesh_error.empty() || diags_.error_count()) return;
+      timer_.time("write-meshes", [&] { return write_mesh_asset(a, out_path_.parent_path(), files, mesh_error); });
+      if (mesh_error.empty()) a.release();
+    };
   pm.run(ctx, timer_);
+  if (!mesh_error.empty()) return io_fail(o_.output, mesh_error);
 
   std::error_code ec;
   if (o_.emit_ir) {
@@ -161,9 +174,6 @@ int Run::whole_scene(bool mitsuba_in) {
                                o_.output);
       return kExitIo;
     }
-    // Every file is written under a temporary name; all are renamed into place only when
-    // every one was written (a failed run leaves nothing behind).
-    std::vector<std::unique_ptr<OutputSink>> files;
     std::string err;
     bool ok = timer_.time("write-meshes", [&] { return write_mesh_assets(scene, out_path_.parent_path(), files, err); }) &&
               timer_.time("write-assets", [&] {
@@ -174,10 +184,7 @@ int Run::whole_scene(bool mitsuba_in) {
     OutputSink out;
     if (!out.open(o_.output.empty() ? "-" : o_.output, err)) return io_fail(o_.output, err);
     if (is_mitsuba_target(o_)) {
-      MitsubaWriteOptions mo;
-      mo.target = mitsuba_target(o_);
-      mo.header_comment = fmt::format("{} scene, converted by scenec {} from {} ({}).", dialect_name(mo.target),
-                                      SCENEC_VERSION, fs::path(o_.input).filename().string(), dialect_name(source_dialect));
+      const MitsubaWriteOptions mo = mitsuba_write_options(o_, source_dialect);
       timer_.time("write", [&] { write_mitsuba(scene, out, mo); return 0; });
       if (!timer_.time("commit", [&] { return commit_together(out, files, err); })) return io_fail(o_.output, err);
       return done();
@@ -246,7 +253,7 @@ int run_pipeline(const Options& o) {
   std::error_code ec;
   const bool writes_one_file = o.to && !o.output.empty() && o.output != "-" && o.includes == "flatten" &&
                                !fs::equivalent(o.input, o.output, ec);  // that refusal is the whole-scene path's
-  const bool stream = is_pbrt(*src) && !mitsuba_out && !lux_out && !o.emit_ir && o.stream_window > 0 && (o.lint || writes_one_file);
+  const bool stream = is_pbrt(*src) && !lux_out && !o.emit_ir && o.stream_window > 0 && (o.lint || writes_one_file);
   if (stream)
     if (auto code = Run(o, *src, true).go()) return *code;
   return *Run(o, *src, false).go();

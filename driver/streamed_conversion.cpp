@@ -76,6 +76,8 @@ void StreamedConversion::run(Task& t) {
       std::lock_guard lock(mutex_);
       converted_.push_back(std::move(t.window));
     }
+  } else if (mitsuba_) {
+    merge_.materials_moved(t.moved);
   } else if (writer_) {
     writer_->materials_moved(t.moved);
   }
@@ -86,10 +88,27 @@ void StreamedConversion::convert(Scene& w) {
   if (!passes_) {
     source_ = w.dialect;  // before the passes change it
     passes_.emplace();
-    add_conversion_passes(*passes_, o_, false, w.dialect, sm_, input_, out_path_);
+    mitsuba_ = is_mitsuba_target(o_);
+    add_conversion_passes(*passes_, o_, false, w.dialect, sm_, input_, out_path_,
+                          mitsuba_ ? PassStage::Window : PassStage::Whole);
+    if (mitsuba_) {
+      merged_passes_.emplace();
+      add_conversion_passes(*merged_passes_, o_, false, w.dialect, sm_, input_, out_path_, PassStage::Merged);
+    }
   }
   PassContext ctx{w, pass_diags_};
   passes_->run(ctx, timer);
+  if (mitsuba_) {
+    // The window's meshes are written now and their data freed; the rest waits for the end.
+    const bool writing = !o_.lint && !diags_.error_count() && !pass_diags_.error_count() && error_.empty();
+    if (writing) timer.time("write-meshes", [&] { return write_mesh_assets(w, out_path_.parent_path(), files_, error_); });
+    for (MeshAsset& a : w.mesh_assets) a.release();
+    timer.time("merge-windows", [&] {
+      merge_.add(w);
+      return 0;
+    });
+    return;
+  }
   // After an error nothing is written, but every window is still checked: the user gets
   // every diagnostic, as without streaming.
   if (o_.lint || diags_.error_count() || pass_diags_.error_count() || !error_.empty()) return;
@@ -112,6 +131,10 @@ void StreamedConversion::convert(Scene& w) {
 bool StreamedConversion::finish(Scene& last, std::string& error) {
   push({std::make_unique<Scene>(std::move(last)), {}});
   stop_worker();
+  if (mitsuba_) {
+    PassContext ctx{merge_.scene(), pass_diags_};
+    merged_passes_->run(ctx, timer_);
+  }
   diags_.merge(pass_diags_);
   if (!error_.empty()) return (error = error_, false);
   if (o_.lint || diags_.error_count()) return true;  // the temporaries are removed unpublished
@@ -120,7 +143,20 @@ bool StreamedConversion::finish(Scene& last, std::string& error) {
     error = "the output is an input of this conversion; refusing to overwrite it";
     return false;
   }
-  writer_->finish();
+  if (mitsuba_) {
+    Scene& s = merge_.scene();
+    const bool ok = timer_.time("write-assets", [&] {
+      return copy_assets(s, sm_, out_path_.parent_path(), files_, error, progress_, tally_) &&
+             write_asset_conversions(s, sm_, out_path_.parent_path(), files_, error, progress_, tally_);
+    });
+    if (!ok || !out_.open(o_.output, error)) return false;
+    timer_.time("write", [&] {
+      write_mitsuba(s, out_, mitsuba_write_options(o_, source_));
+      return 0;
+    });
+  } else {
+    writer_->finish();
+  }
   return timer_.time("commit", [&] { return commit_together(out_, files_, error); });
 }
 

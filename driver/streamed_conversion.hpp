@@ -1,7 +1,9 @@
 // pbrt to pbrt, window by window (pbrt::WindowSink): each window the parser hands over is
 // converted by the same passes as a whole scene and printed at once (or only checked, with
-// --lint), so that a big scene is never held whole. The output files appear only when the
-// whole conversion succeeded.
+// --lint), so that a big scene is never held whole. pbrt to Mitsuba: each window goes
+// through the pbrt passes and its meshes are written at once; the rest (no mesh data) is
+// merged, converted to Mitsuba and printed at the end. The output files appear only when
+// the whole conversion succeeded.
 #pragma once
 #include <condition_variable>
 #include <deque>
@@ -15,6 +17,7 @@
 #include "backend/output_sink.hpp"
 #include "backend/pbrt/pbrt_writer.hpp"
 #include "driver/asset_files.hpp"
+#include "driver/window_merge.hpp"
 #include "driver/progress_line.hpp"
 #include "driver/options.hpp"
 #include "frontend/pbrt/pbrt_frontend.hpp"
@@ -69,6 +72,10 @@ class StreamedConversion final : public pbrt::WindowSink {
   ProgressLine& progress_;
   AssetTally& tally_;
   std::optional<PassManager> passes_;
+  // pbrt to Mitsuba: the passes after the windows, and what they run on.
+  bool mitsuba_ = false;
+  std::optional<PassManager> merged_passes_;
+  WindowMerge merge_;
   OutputSink out_;
   std::optional<PbrtStreamWriter> writer_;
   std::vector<std::unique_ptr<OutputSink>> files_;  // meshes and assets

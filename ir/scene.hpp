@@ -91,6 +91,19 @@ struct MeshAsset {
   std::vector<float> P, N, uv;
   std::vector<int32_t> indices;
   SourceLoc loc;  // of the shape it came from
+  // Written out already (a streamed conversion writes each window's meshes at once and
+  // frees their data, so that memory stays bounded by a window): the arrays are empty, and
+  // whether the file has normals is remembered here.
+  bool released = false;
+  bool released_with_normals = false;
+  bool has_normals() const { return released ? released_with_normals : !N.empty(); }
+  void release() {
+    released_with_normals = has_normals();
+    released = true;
+    // Moved-from, not `= {}`: assigning an empty list keeps the capacity.
+    std::vector<float>().swap(P), std::vector<float>().swap(N), std::vector<float>().swap(uv);
+    std::vector<int32_t>().swap(indices);
+  }
 };
 
 // Keeping includes (--includes=keep): for every file read, where its entities are printed.

@@ -12,8 +12,13 @@
 namespace scenec {
 
 struct PassContext {
+  PassContext(Scene& s, DiagnosticEngine& d) : scene(s), diags(d) {}
   Scene& scene;
   DiagnosticEngine& diags;
+  // Called by a pass that moved a mesh into Scene::mesh_assets, when the driver writes
+  // meshes as they come (it may write the file and release the data: memory then stays
+  // bounded by the largest mesh). Empty: the meshes stay in the scene.
+  std::function<void(MeshAsset&)> mesh_planned;
 };
 
 struct PhaseTime {

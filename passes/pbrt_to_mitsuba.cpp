@@ -774,7 +774,7 @@ void Converter::shape(Shape& sh) {
     const std::string file = out.get_string("filename").value_or("");
     bool known = false;
     for (const MeshAsset& a : s_.mesh_assets)
-      if (a.path == file) known = true, has_normals = !a.N.empty();
+      if (a.path == file) known = true, has_normals = a.has_normals();
     const bool swaps = m.block<3, 3>(0, 0).determinant() < 0;
     if (!known && (sh.reverse_orientation || swaps))
       d_.warning(Group::Approximated, sh.loc, "orientation",

@@ -68,6 +68,7 @@ void plan_mitsuba_meshes(PassContext& ctx, const SourceManager& sm, const std::s
     sh.params = ParamList();
     sh.params.add(ParamList::make_string("filename", {a.path}, sh.loc));
     s.mesh_assets.push_back(std::move(a));
+    if (ctx.mesh_planned) ctx.mesh_planned(s.mesh_assets.back());
   };
   for (auto& sh : s.shapes) plan(sh);
   for (auto& od : s.objects)

@@ -41,14 +41,33 @@ void plan(PassContext& ctx, Shape& sh, const PlyPlanOptions& o, size_t& number) 
   sh.type = "plymesh";
   sh.params.add(ParamList::make_string("filename", {a.path}, sh.loc));
   ctx.scene.mesh_assets.push_back(std::move(a));
+  if (ctx.mesh_planned) ctx.mesh_planned(ctx.scene.mesh_assets.back());
 }
 
 }  // namespace
 
 size_t plan_ply_meshes(PassContext& ctx, const PlyPlanOptions& o, size_t number) {
-  for (auto& sh : ctx.scene.shapes) plan(ctx, sh, o, number);
-  for (auto& od : ctx.scene.objects)
-    for (auto& sh : od.shapes) plan(ctx, sh, o, number);
+  // Numbered in declaration order (an object's shapes where the object is defined), so that
+  // a conversion window by window numbers the files as one of the whole scene does; then
+  // whatever the order does not list (nothing, unless a pass added it).
+  Scene& s = ctx.scene;
+  std::vector<char> shape_done(s.shapes.size(), 0), object_done(s.objects.size(), 0);
+  auto object = [&](size_t i) {
+    if (i >= s.objects.size() || object_done[i]) return;
+    object_done[i] = 1;
+    for (auto& sh : s.objects[i].shapes) plan(ctx, sh, o, number);
+  };
+  for (const EntityRef& e : s.order) {
+    if (e.kind == EntityRef::Kind::Shape && e.index < s.shapes.size() && !shape_done[e.index]) {
+      shape_done[e.index] = 1;
+      plan(ctx, s.shapes[e.index], o, number);
+    } else if (e.kind == EntityRef::Kind::Object) {
+      object(e.index);
+    }
+  }
+  for (size_t i = 0; i < s.shapes.size(); ++i)
+    if (!shape_done[i]) plan(ctx, s.shapes[i], o, number);
+  for (size_t i = 0; i < s.objects.size(); ++i) object(i);
   return number;
 }
 

@@ -64,16 +64,33 @@ if [ -d "$here/../shared/corpus" ]; then
 else
   echo "stream: ../shared/corpus is absent: only corpus/ is swept"
 fi
+# Under the sanitizers (tests/run.sh's second pass sets ASAN_OPTIONS) every third scene is
+# swept, to one target in turn, so that the pass stays within CI's time; the normal build
+# sweeps every scene to both targets, and the special cases below run in both builds.
+[ -n "${ASAN_OPTIONS:-}" ] && echo "stream: sanitizer build: every third corpus scene, to one target in turn"
 n=0
+k=0
 for f in $scenes; do
   # Files that only an Include pulls in are fragments of a scene, not scenes.
   grep -qE '^[[:space:]]*WorldBegin' "$f" || continue
+  k=$((k + 1))
+  if [ -n "${ASAN_OPTIONS:-}" ]; then
+    [ $((k % 3)) -eq 0 ] || continue
+    n=$((n + 1))
+    case $((k / 3 % 3)) in
+      0) compare "$f" pbrt-v4; lint_compare "$f" ;;
+      1) compare "$f" pbrt-v3 ;;
+      2) compare "$f" mitsuba-3 ;;
+    esac
+    continue
+  fi
   n=$((n + 1))
   compare "$f" pbrt-v4
   compare "$f" pbrt-v3
+  compare "$f" mitsuba-3
   lint_compare "$f"
 done
-echo "stream: $n scenes x 2 targets: $same_bytes byte-identical, $same_ir identical as IR"
+echo "stream: $n scenes: $same_bytes byte-identical, $same_ir identical as IR"
 
 # A version sign after the first window: the streamed try is abandoned and the whole
 # file converted again; the result and the warning are the ones the whole conversion gives.
@@ -118,6 +135,10 @@ ObjectInstance "ball"
 SCENE
 compare "$tmp/carry.pbrt" pbrt-v4
 compare "$tmp/carry.pbrt" pbrt-v3
+# To Mitsuba the windows are merged after the pbrt passes: the carried definitions must
+# not appear twice, and the shapes must keep their materials, emitters and instances.
+compare "$tmp/carry.pbrt" mitsuba-3
+compare "$tmp/carry.pbrt" mitsuba-0.6
 
 # An error in a late window: nothing is written, the exit code is that of the whole run.
 { cat "$tmp/carry.pbrt"; echo 'NamedMaterial "nowhere"'; } >"$tmp/late-error.pbrt"
@@ -140,6 +161,25 @@ cmp -s "$tmp/j1.pbrt" "$tmp/j2.pbrt" && cmp -s "$tmp/j1.pbrt" "$tmp/j0.pbrt" && 
 # Meshes to PLY: one numbering across windows, the same files as the whole conversion.
 compare "$tmp/meshes.pbrt" pbrt-v4 --mesh-format=ply --ply-min-triangles 1
 [ "$(ls "$tmp/S/out-meshes" | wc -l)" -eq 6 ] && ok || bad "streamed PLY meshes: $(ls "$tmp/S/out-meshes")"
+# Meshes in object definitions between world meshes, to Mitsuba (every mesh a PLY file):
+# numbered in declaration order, as the whole conversion numbers them, and each window's
+# meshes written with it (the merge phase is there: the conversion did stream).
+{
+  echo 'WorldBegin'
+  for m in 1 2 3; do
+    echo "ObjectBegin \"o$m\""
+    printf 'Shape "trianglemesh" "integer indices" [0 1 2] "point P" [0 0 0 1 0 0 0 %d 0]\n' "$m"
+    echo 'ObjectEnd'
+    printf 'Shape "trianglemesh" "integer indices" [0 1 2] "point P" [0 0 %d 1 0 0 0 1 0]\n' "$m"
+    echo "ObjectInstance \"o$m\""
+  done
+  echo 'ObjectInstance "o1"'
+} >"$tmp/objects.pbrt"
+compare "$tmp/objects.pbrt" mitsuba-3
+[ "$(ls "$tmp/S/out-meshes" | wc -l)" -eq 6 ] && ok || bad "streamed Mitsuba meshes: $(ls "$tmp/S/out-meshes")"
+grep -c '<ref id="o1"' "$tmp/S/out.pbrt" | grep -qx 2 && ok || bad "streamed Mitsuba instances: $(grep -c 'instance' "$tmp/S/out.pbrt")"
+"$scenec" "$tmp/objects.pbrt" --to mitsuba-3 -o "$tmp/S/t.xml" --stream-window 1 --time-passes 2>&1 | grep -q merge-windows &&
+  ok || bad "pbrt -> Mitsuba did not stream"
 
 echo "stream: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]
