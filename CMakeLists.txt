@@ -19,6 +19,17 @@ if(SCENEC_SANITIZE)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
+# Precompiled standard, fmt and Eigen headers: parsing them took about 2 s of the 4 to 10 s
+# each file compiles in, and the test command builds everything twice (normal and
+# sanitized) on CI's two cores. Each target that uses them builds its own.
+option(SCENEC_PCH "Precompile the common library headers" ON)
+function(scenec_precompile target)
+  if(SCENEC_PCH)
+    target_precompile_headers(${target} PRIVATE <algorithm> <cmath> <cstdint> <filesystem> <functional> <map> <memory>
+                              <optional> <set> <string> <string_view> <vector> <fmt/format.h> <Eigen/Dense>)
+  endif()
+endfunction()
+
 find_package(pegtl REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
@@ -45,6 +56,7 @@ add_library(scenec_ir STATIC
 )
 target_include_directories(scenec_ir PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(scenec_ir PUBLIC Eigen3::Eigen fmt::fmt ZLIB::ZLIB)
+scenec_precompile(scenec_ir)
 
 # frontend: syntax (grammar/) lowered into the IR in the source dialect.
 add_library(scenec_frontend STATIC
@@ -65,6 +77,7 @@ add_library(scenec_frontend STATIC
   frontend/image/image_reader.cpp
 )
 target_link_libraries(scenec_frontend PUBLIC scenec_ir taocpp::pegtl pugixml::pugixml PRIVATE OpenEXR::OpenEXR ${STB_LIBRARY})
+scenec_precompile(scenec_frontend)
 
 # passes: IR -> IR transformations, one job per file.
 add_library(scenec_passes STATIC
@@ -99,6 +112,7 @@ add_library(scenec_passes STATIC
   passes/diff/scene_diff.cpp
 )
 target_link_libraries(scenec_passes PUBLIC scenec_ir)
+scenec_precompile(scenec_passes)
 
 # backend: pretty-printers, one per target.
 add_library(scenec_backend STATIC
@@ -109,6 +123,7 @@ add_library(scenec_backend STATIC
   backend/image/image_writer.cpp
 )
 target_link_libraries(scenec_backend PUBLIC scenec_ir Threads::Threads PRIVATE OpenEXR::OpenEXR ${STB_LIBRARY})
+scenec_precompile(scenec_backend)
 
 # driver: the command line.
 add_executable(scenec
@@ -125,6 +140,7 @@ add_executable(scenec
 )
 target_link_libraries(scenec PRIVATE scenec_frontend scenec_passes scenec_backend CLI11::CLI11)
 target_compile_definitions(scenec PRIVATE SCENEC_VERSION="${PROJECT_VERSION}")
+scenec_precompile(scenec)
 
 enable_testing()
 add_subdirectory(tests)

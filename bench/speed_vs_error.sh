@@ -3,7 +3,9 @@
 # present) converted to each other format; the conversion's wall time, and `scenec diff` of
 # the source and the output (largest relative difference over every quantity but film size
 # and material class; material classes that differ and items on one side only are counted
-# apart). Bitterli's Mitsuba scenes are also diffed against his own pbrt files.
+# apart). Bitterli's Mitsuba scenes are also diffed against his own pbrt files. The trades
+# scenec offers (issue #6): mesh format, number of digits, and per conversion whether
+# --materials=exact (exact-only material mapping) would have converted it.
 # Writes bench/results/speed-vs-error.{csv,md,svg}; asserts nothing.
 #   bash bench/speed_vs_error.sh [MAX_SCENES]
 set -u
@@ -15,7 +17,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 mkdir -p "$out"
 csv="$out/speed-vs-error.csv"
-echo "scene,from,to,seconds,input_bytes,max_error,worst_quantity,material_mismatches,unmatched,diff_exit" >"$csv"
+echo "scene,from,to,seconds,input_bytes,max_error,worst_quantity,material_mismatches,unmatched,material_param_error,diff_exit,exact_materials_ok" >"$csv"
 
 # The figures of one diff report (our JSON: one quantity per line).
 figures() {
@@ -26,11 +28,12 @@ figures() {
       if (q == "material class") { mm = e + 0; next }
       if (q == "film size") next
       if (e == "null") e = 1e30
+      if (q == "material parameters") mp = e + 0
       if (e + 0 > worst) { worst = e + 0; wq = q }
     }
     /"only_in_a": \[/ { n = gsub(/", "/, "&"); if ($0 ~ /\[\]/) n = -1; un += n + 1 }
     /"only_in_b": \[/ { n = gsub(/", "/, "&"); if ($0 ~ /\[\]/) n = -1; un += n + 1 }
-    END { printf "%.3g,%s,%d,%d", worst + 0, wq, mm, un }' "$1"
+    END { printf "%.3g,%s,%d,%d,%.3g", worst + 0, wq, mm, un, mp + 0 }' "$1"
 }
 
 format_of() {
@@ -65,15 +68,17 @@ while IFS= read -r f; do
     [ -f "$o" ] || continue
     timeout 120 "$scenec" diff "$f" "$o" --json >"$tmp/d.json" 2>/dev/null
     rc=$?
+    # The other end of the material trade: would exact-only mapping have converted it?
+    timeout 120 "$scenec" "$f" --to "$t" --lint --materials=exact -q >/dev/null 2>&1 && exact=1 || exact=0
     rel=${f#"$top/"}
-    echo "\"$rel\",$from,$t,$(awk -v a="$s" -v b="$e" 'BEGIN{printf "%.4f", (b - a) / 1e9}'),$(stat -c %s "$f"),$(figures "$tmp/d.json"),$rc" >>"$csv"
+    echo "\"$rel\",$from,$t,$(awk -v a="$s" -v b="$e" 'BEGIN{printf "%.4f", (b - a) / 1e9}'),$(stat -c %s "$f"),$(figures "$tmp/d.json"),$rc,$exact" >>"$csv"
     rm -rf "$tmp/$n-$t"
   done
 done < <(scenes | sort)
 
 # Bitterli's own pairs: our Mitsuba -> pbrt-v4 against his pbrt file.
 pairs="$out/bitterli-pairs.csv"
-echo "scene,max_error_ours_vs_his,worst_quantity,material_mismatches,unmatched" >"$pairs"
+echo "scene,max_error_ours_vs_his,worst_quantity,material_mismatches,unmatched,material_param_error" >"$pairs"
 b="$top/../shared/corpus/bitterli-pbr_scene_converter/test_files"
 if [ -d "$b" ]; then
   for m in "$b"/mitsuba/*.xml; do
@@ -85,20 +90,39 @@ if [ -d "$b" ]; then
   done
 fi
 
-# Trades between speed and fidelity that scenec offers: inline meshes kept in the text
-# (default) or moved to binary PLY files, on a generated mesh scene and the Cornell box.
+# Trades between speed and fidelity that scenec offers, both ends of each, on a generated
+# mesh scene and the Cornell box: inline meshes kept in the text (default) or moved to
+# binary PLY files; numbers printed exactly (default: the shortest text that reads back as
+# the same float) or with 6 or 4 significant digits. Best of 3 runs.
 trades="$out/trades.csv"
-echo "scene,mesh_format,seconds,output_bytes,max_error" >"$trades"
+echo "trade,setting,scene,to,seconds,output_bytes,max_error" >"$trades"
 "$top/build/bench/gen_scenes" meshes "$tmp/meshes.pbrt" 20 >/dev/null 2>&1
-for f in "$tmp/meshes.pbrt" "$top/corpus/cornell-v3/cornell.pbrt"; do
-  for mf in keep ply; do
+trade() {  # trade NAME SETTING SCENE TARGET ARGS...
+  local name=$1 setting=$2 f=$3 t=$4 best="" ext=pbrt
+  shift 4
+  case $t in mitsuba*) ext=xml ;; esac
+  for _ in 1 2 3; do
+    rm -rf "$tmp/trade"
+    local s e
     s=$(date +%s%N)
-    "$scenec" "$f" --to pbrt-v4 -o "$tmp/trade-$mf/scene.pbrt" --mesh-format=$mf --ply-min-triangles 0 -q >/dev/null 2>&1
+    "$scenec" "$f" --to "$t" -o "$tmp/trade/scene.$ext" -q "$@" >/dev/null 2>&1
     e=$(date +%s%N)
-    bytes=$(du -sb "$tmp/trade-$mf" | cut -f1)
-    "$scenec" diff "$f" "$tmp/trade-$mf/scene.pbrt" --json >"$tmp/d.json" 2>/dev/null
-    echo "$(basename "$f"),$mf,$(awk -v a="$s" -v b="$e" 'BEGIN{printf "%.4f", (b - a) / 1e9}'),$bytes,$(figures "$tmp/d.json" | cut -d, -f1)" >>"$trades"
-    rm -rf "$tmp/trade-$mf"
+    local secs
+    secs=$(awk -v a="$s" -v b="$e" 'BEGIN{printf "%.4f", (b - a) / 1e9}')
+    if [ -z "$best" ] || awk "BEGIN{exit !($secs < $best)}"; then best=$secs; fi
+  done
+  local bytes
+  bytes=$(du -sb "$tmp/trade" | cut -f1)
+  "$scenec" diff "$f" "$tmp/trade/scene.$ext" --json >"$tmp/d.json" 2>/dev/null
+  echo "$name,$setting,$(basename "$f"),$t,$best,$bytes,$(figures "$tmp/d.json" | cut -d, -f1)" >>"$trades"
+}
+for f in "$tmp/meshes.pbrt" "$top/corpus/cornell-v3/cornell.pbrt"; do
+  trade mesh-format "keep (default)" "$f" pbrt-v4 --mesh-format=keep
+  trade mesh-format ply "$f" pbrt-v4 --mesh-format=ply --ply-min-triangles 0
+  for t in pbrt-v4 mitsuba-3; do
+    trade digits "exact (default)" "$f" "$t"
+    trade digits 6 "$f" "$t" --digits 6
+    trade digits 4 "$f" "$t" --digits 4
   done
 done
 
@@ -134,12 +158,24 @@ awk -F, 'NR > 1 {
   echo "|---|---|---|---|---|"
   tail -n +2 "$pairs" | awk -F, '{ printf "| %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5 }'
   echo
-  echo "Trades (pbrt → pbrt-v4): inline meshes kept in the scene text (\`--mesh-format=keep\`, the default) or"
-  echo "written as binary PLY files (\`--mesh-format=ply --ply-min-triangles 0\`); the scene a generated one of 20 MB."
+  echo "Trades, both ends of each (defaults are the faithful ends): inline meshes kept in the scene text"
+  echo "(\`--mesh-format=keep\`) or written as binary PLY files (\`--mesh-format=ply --ply-min-triangles 0\`);"
+  echo "numbers printed exactly or with \`--digits 6\` / \`--digits 4\`. meshes.pbrt is a generated scene of 20 MB."
+  echo "Seconds: best of 3; bytes: the output folder."
   echo
-  echo "| scene | mesh format | seconds | output bytes | largest error |"
+  echo "| trade | setting | scene | to | seconds | output bytes | largest error |"
+  echo "|---|---|---|---|---|---|---|"
+  tail -n +2 "$trades" | awk -F, '{ printf "| %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5, $6, $7 }'
+  echo
+  echo "Material mapping: \`--materials=nearest\` (default) converts every material to the nearest one the target has"
+  echo "(each reported as approximated); \`--materials=exact\` refuses a conversion with any material that has no exact"
+  echo "equivalent. Per direction: conversions made with nearest, how many exact-only would make, and what nearest"
+  echo "changed in them (material classes differing after lowering both to pbrt-v4, largest material-parameter difference)."
+  echo
+  echo "| direction | converted (nearest) | converted (exact-only) | material classes differing | largest material-parameter error |"
   echo "|---|---|---|---|---|"
-  tail -n +2 "$trades" | awk -F, '{ printf "| %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5 }'
+  awk -F, 'NR > 1 { k = $2 " → " $3; c[k]++; x[k] += $NF; mm[k] += $8; if ($10 + 0 > mp[k]) mp[k] = $10 + 0 }
+    END { for (k in c) printf "| %s | %d | %d | %d | %.2g |\n", k, c[k], x[k], mm[k], mp[k] }' "$csv" | sort
 } >"$out/speed-vs-error.md"
 rm -f "$out/speed-vs-error.md.body"
 

@@ -225,6 +225,7 @@ PbrtWriteOptions pbrt_write_options(const Options& o, Dialect source_dialect) {
   PbrtWriteOptions wo;
   wo.target = o.to == Format::PbrtV3 ? Dialect::PbrtV3 : o.to == Format::Lux ? Dialect::Lux : Dialect::PbrtV4;
   wo.threads = o.threads;
+  wo.digits = o.digits;
   wo.header_comment = fmt::format("{} scene, converted by scenec {} from {} ({}).", dialect_name(wo.target), SCENEC_VERSION,
                                   fs::path(o.input).filename().string(), dialect_name(source_dialect));
   return wo;
@@ -233,6 +234,7 @@ PbrtWriteOptions pbrt_write_options(const Options& o, Dialect source_dialect) {
 MitsubaWriteOptions mitsuba_write_options(const Options& o, Dialect source_dialect) {
   MitsubaWriteOptions mo;
   mo.target = mitsuba_target(o);
+  mo.digits = o.digits;
   mo.header_comment = fmt::format("{} scene, converted by scenec {} from {} ({}).", dialect_name(mo.target), SCENEC_VERSION,
                                   fs::path(o.input).filename().string(), dialect_name(source_dialect));
   return mo;

@@ -64,6 +64,7 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
   app.set_version_flag("--version", std::string("scenec ") + SCENEC_VERSION);
   std::string to, from, emit, diag_format = "text";
   std::vector<std::string> defines;
+  std::string materials = "nearest";
   app.add_option("input", o.input, "input scene file")->required();
   app.add_option("-o,--output", o.output, "output file (default: standard output)");
   app.add_option("--to", to, std::string("target format: ") + kFormats);
@@ -86,6 +87,10 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
                  "keep: meshes as in the source; ply: inline triangle meshes to binary PLY files next to the output; "
                  "inline: PLY meshes into the scene text (pbrt and LuxRender)")
       ->check(CLI::IsMember({"keep", "ply", "inline"}));
+  app.add_option("--materials", materials,
+                 "nearest (default): a material the target has no exact equivalent for becomes the nearest one, "
+                 "reported as approximated; exact: every such material is an error (each reported, nothing written)")
+      ->check(CLI::IsMember({"nearest", "exact"}));
   app.add_option("--assets", o.assets,
                  "convert (default): files the target reads are referenced from the output's folder, those it cannot "
                  "read (or reads in another layout, like pbrt-v4's environment maps) are converted next to the output; "
@@ -99,6 +104,10 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
       ->check(CLI::IsMember({"flatten", "keep", "split"}));
   app.add_option("--ply-min-triangles", o.ply_min_triangles,
                  "with --mesh-format=ply: meshes with fewer triangles stay inline (default 64)");
+  app.add_option("--digits", o.digits,
+                 "significant digits of every number written (1-9; default: the shortest text that reads back "
+                 "as the same float, the faithful end; fewer give a smaller file that reads back rounded)")
+      ->check(CLI::Range(0, 17));
   app.add_option("--stream-window", o.stream_window,
                  "pbrt to pbrt or Mitsuba: convert the world in windows of N entities, never holding the "
                  "whole scene's meshes (default 4096; 0: read the whole scene first)");
@@ -175,6 +184,7 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
     std::cerr << "scenec: error: --mesh-format=ply needs -o: the PLY files go next to the output\n";
     return kExitUsage;
   }
+  o.diag.exact_materials = materials == "exact";
   if (o.quiet) {
     for (auto g : {Group::Unsupported, Group::Approximated, Group::UnusedParameter, Group::Deprecated, Group::Assumption,
                    Group::Redefinition, Group::Io})

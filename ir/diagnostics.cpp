@@ -64,7 +64,20 @@ std::string_view severity_name(Severity s) {
   return "?";
 }
 
+namespace {
+thread_local Subject t_subject = Subject::None;
+}
+
+SubjectScope::SubjectScope(Subject s) : outer_(t_subject) { t_subject = s; }
+SubjectScope::~SubjectScope() { t_subject = outer_; }
+
 bool DiagnosticEngine::report(Diagnostic d) {
+  if (d.subject == Subject::None) d.subject = t_subject;
+  if (opts_.exact_materials && d.subject == Subject::Material && d.severity == Severity::Warning &&
+      (d.group == Group::Approximated || d.group == Group::Unsupported)) {
+    d.severity = Severity::Error;
+    d.message += " (--materials=exact: no exact equivalent)";
+  }
   // Errors are never disabled: -Wno- only silences warnings and notes.
   if (d.severity != Severity::Error && opts_.disabled.count(d.group)) return false;
   std::lock_guard lock(mutex_);

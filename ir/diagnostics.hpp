@@ -38,6 +38,10 @@ std::string_view group_name(Group g);
 std::optional<Group> group_from_name(std::string_view name);
 std::string_view severity_name(Severity s);
 
+// What a diagnostic is about, when a pass says so (SubjectScope): --materials=exact turns
+// every material that is not carried exactly into an error.
+enum class Subject : uint8_t { None, Material };
+
 struct Diagnostic {
   Severity severity = Severity::Warning;
   Group group = Group::Invalid;
@@ -45,6 +49,7 @@ struct Diagnostic {
   std::string key;      // what the message is about (a parameter or plugin name): for de-duplication
   std::string message;
   std::vector<std::pair<SourceLoc, std::string>> notes;  // extra located lines ("defined here")
+  Subject subject = Subject::None;  // set from the reporting thread's SubjectScope
 };
 
 // Thrown after a fatal error was reported: parsing cannot go on.
@@ -57,6 +62,22 @@ struct DiagnosticOptions {
   bool werror = false;             // -Werror: warnings count as errors
   std::set<Group> werror_groups;   // -Werror=<group>
   bool show_notes = true;          // stand-alone notes (notes attached to a diagnostic always show)
+  // --materials=exact: a material the target cannot express exactly (an approximated or
+  // dropped part) is an error, not a warning: nothing is written then.
+  bool exact_materials = false;
+};
+
+// While alive, the diagnostics this thread reports are about `s` (a pass converting one
+// material opens one; nested scopes restore the outer subject).
+class SubjectScope {
+ public:
+  explicit SubjectScope(Subject s);
+  ~SubjectScope();
+  SubjectScope(const SubjectScope&) = delete;
+  SubjectScope& operator=(const SubjectScope&) = delete;
+
+ private:
+  Subject outer_;
 };
 
 class DiagnosticEngine {

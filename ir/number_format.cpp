@@ -63,24 +63,26 @@ std::optional<std::vector<double>> parse_number_list(std::string_view text, std:
   return out;
 }
 
-char* write_float(char* p, float v) {
+char* write_float(char* p, float v, int digits) {
   if (v == 0) v = 0;  // print -0 as 0: renderers treat them alike and diffs stay quiet
+  if (digits > 0) return std::to_chars(p, p + 32, v, std::chars_format::general, digits).ptr;
   return std::to_chars(p, p + 32, v).ptr;
 }
 
-char* write_double(char* p, double v) {
+char* write_double(char* p, double v, int digits) {
   if (v == 0) v = 0;
+  if (digits > 0) return std::to_chars(p, p + 32, v, std::chars_format::general, digits).ptr;
   return std::to_chars(p, p + 32, v).ptr;
 }
 
-void append_float(std::string& out, float v) {
+void append_float(std::string& out, float v, int digits) {
   char buf[32];
-  out.append(buf, write_float(buf, v));
+  out.append(buf, write_float(buf, v, digits));
 }
 
-void append_double(std::string& out, double v) {
+void append_double(std::string& out, double v, int digits) {
   char buf[32];
-  out.append(buf, write_double(buf, v));
+  out.append(buf, write_double(buf, v, digits));
 }
 
 }  // namespace scenec

@@ -21,11 +21,13 @@ std::optional<std::vector<double>> parse_number_list(std::string_view text, std:
                                                      std::string* bad = nullptr);
 
 // Shortest round-trip text ("0.1", "1e-07", "3"). Writes at most 32 chars at `p`; returns the end.
-char* write_float(char* p, float v);
-char* write_double(char* p, double v);
-void append_float(std::string& out, float v);
-void append_double(std::string& out, double v);
+// `digits` > 0 (--digits N, the speed/size end of the precision trade): at most that many
+// significant digits, as printf's %.Ng; what reads back is then the value rounded to them.
+char* write_float(char* p, float v, int digits = 0);
+char* write_double(char* p, double v, int digits = 0);
+void append_float(std::string& out, float v, int digits = 0);
+void append_double(std::string& out, double v, int digits = 0);
 // A double that a renderer reads as float: printed at float precision.
-inline void append_as_float(std::string& out, double v) { append_float(out, float(v)); }
+inline void append_as_float(std::string& out, double v, int digits = 0) { append_float(out, float(v), digits); }
 
 }  // namespace scenec

@@ -424,6 +424,7 @@ constexpr MetalPreset kMetals[] = {
 };
 
 void Converter::material(Material& m) {
+  SubjectScope about(Subject::Material);  // --materials=exact
   In in{m.params};
   ParamList out;
   std::string t = m.type;

@@ -355,6 +355,7 @@ void Converter::integrator() {
 }
 
 void Converter::material(uint32_t index) {
+  SubjectScope about(Subject::Material);  // --materials=exact
   Material& m = s_.materials[index];
   In in{m.params};
   ParamList out;

@@ -245,6 +245,7 @@ class Upgrade {
   }
 
   void material(Material& m) {
+    SubjectScope about(Subject::Material);  // --materials=exact
     PluginEdit e(m, d_, kM3);
     auto distribution = [&] {
       auto dist = m.params.get_string("distribution");
@@ -512,6 +513,7 @@ class Downgrade {
   }
 
   void material(Material& m) {
+    SubjectScope about(Subject::Material);  // --materials=exact
     PluginEdit e(m, d_, kM06);
     if (m.type == "diffuse") return;
     if (m.type == "blendbsdf") {

@@ -38,6 +38,7 @@ bool is_named_spectrum(const Param* p) {
 }
 
 void downgrade_material(Material& m, DiagnosticEngine& d) {
+  SubjectScope about(Subject::Material);  // --materials=exact
   PluginEdit e(m, d, kV3);
   e.rename("displacement", "bumpmap");
   if (Param* nm = e.get("normalmap"))

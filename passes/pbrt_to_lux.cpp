@@ -236,6 +236,7 @@ double alpha(double r, bool remap) {
 }
 
 void Converter::material(Material& m) {
+  SubjectScope about(Subject::Material);  // --materials=exact
   In in{m.params};
   ParamList out;
   std::string t = m.type;

@@ -460,6 +460,7 @@ void Converter::texture(Texture& t) {
 }
 
 void Converter::material(uint32_t index) {
+  SubjectScope about(Subject::Material);  // --materials=exact
   Material& m = s_.materials[index];
   forget_lookups(m);
   if (m.type == "coatedconductor") {

@@ -46,6 +46,7 @@ void upgrade_roughness(PluginEdit& e, std::initializer_list<std::pair<std::strin
 }
 
 void upgrade_material(Material& m, Scene& s, DiagnosticEngine& d) {
+  SubjectScope about(Subject::Material);  // --materials=exact
   PluginEdit e(m, d, kV4);
   auto to_reflectance = [&] { e.rename("Kd", "reflectance"); };
   auto index_to_eta = [&] {

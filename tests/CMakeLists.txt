@@ -31,6 +31,7 @@ add_executable(scenec_tests
   unit/diff_test.cpp
 )
 target_link_libraries(scenec_tests PRIVATE scenec_test_support doctest::doctest)
+scenec_precompile(scenec_tests)
 add_test(NAME unit COMMAND scenec_tests)
 add_executable(image_tool support/image_tool.cpp)
 target_link_libraries(image_tool PRIVATE scenec_frontend scenec_passes scenec_backend)

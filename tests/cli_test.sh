@@ -170,5 +170,35 @@ check diff-json 1 "$scenec" diff "$scene" "$tmp/diff/mirrored.pbrt" --json
 contains diff-json '"agree": false'
 check diff-missing 3 "$scenec" diff "$scene" "$tmp/none.pbrt"
 check diff-usage 2 "$scenec" diff "$scene"
+
+# --materials=exact: every material without an exact equivalent is an error (with its
+# place), even with -q, and nothing is written; a scene whose materials all carry exactly
+# gives the same bytes as without the switch; other approximations stay warnings.
+check exact-materials 1 "$scenec" "$scene" --to mitsuba-3 -o "$tmp/exact/c.xml" --materials=exact -q
+contains exact-materials-place "cornell.pbrt:"
+contains exact-materials-says "(--materials=exact: no exact equivalent)"
+[ ! -e "$tmp/exact" ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: --materials=exact wrote $(ls -R "$tmp/exact")"; }
+printf 'LookAt 0 0 5 0 0 0 0 1 0\nCamera "perspective" "float fov" 40 "float lensradius" 0.1\nWorldBegin\nMaterial "matte" "rgb Kd" [0.5 0.2 0.2]\nShape "sphere" "float radius" 1\nLightSource "spot" "rgb I" [1 1 1]\n' >"$tmp/matte.pbrt"
+check exact-ok 0 "$scenec" "$tmp/matte.pbrt" --to mitsuba-3 -o "$tmp/exact-ok/a.xml" --materials=exact
+"$scenec" "$tmp/matte.pbrt" --to mitsuba-3 -o "$tmp/exact-ok/b.xml" -q
+cmp -s "$tmp/exact-ok/a.xml" "$tmp/exact-ok/b.xml" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: --materials=exact changed an exact output"; }
+grep -q "warning:" "$tmp/out" && ! grep -q "error:" "$tmp/out" && pass=$((pass + 1)) ||
+  { fail=$((fail + 1)); echo "FAIL: --materials=exact: a non-material approximation should stay a warning:"; cat "$tmp/out"; }
+check exact-bad 2 "$scenec" "$scene" --to mitsuba-3 --lint --materials=approximate
+
+# --digits N: at most N significant digits in every number written; reading the output and
+# writing it again with the same N changes nothing; the default is the shortest exact text.
+check digits 0 "$scenec" "$scene" --to pbrt-v4 -o "$tmp/d4.pbrt" --digits 4 -q
+if grep -v '^#' "$tmp/d4.pbrt" | grep -oE '[-+]?[0-9]*\.?[0-9]+(e[-+]?[0-9]+)?' | sed 's/e.*//; s/[-+.]//g; s/^0*//' | awk 'length($0) > 4 { bad = 1 } END { exit bad }'; then
+  pass=$((pass + 1))
+else
+  fail=$((fail + 1)); echo "FAIL: --digits 4 wrote a number with more digits"
+fi
+"$scenec" "$tmp/d4.pbrt" --to pbrt-v4 -o "$tmp/d4b.pbrt" --digits 4 -q
+cmp -s <(grep -v '^#' "$tmp/d4.pbrt") <(grep -v '^#' "$tmp/d4b.pbrt") && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: --digits 4 not stable"; }
+"$scenec" "$scene" --to pbrt-v4 -o "$tmp/d0.pbrt" --digits 0 -q
+cmp -s "$tmp/a.pbrt" "$tmp/d0.pbrt" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: --digits 0 is not the default"; }
+! cmp -s "$tmp/a.pbrt" "$tmp/d4.pbrt" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: --digits 4 changed nothing"; }
+check digits-range 2 "$scenec" "$scene" --to pbrt-v4 --digits 40
 echo "cli: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -97,7 +97,7 @@ class Writer {
   void numbers(const std::vector<float>& v, size_t from, size_t to, std::string_view sep) {
     for (size_t i = from; i < to; ++i) {
       if (i > from) b_ += sep;
-      append_float(b_, v[i]);
+      append_float(b_, v[i], o_.digits);
     }
   }
   // `exact`: in double precision. The camera's to_world is the inverse of pbrt's
@@ -113,8 +113,8 @@ class Writer {
         if (r || c) b_ += ' ';
         // A double within a few ulps of a float value is that value (1.0000000000000002 is 1).
         const double v = m(r, c);
-        if (exact && std::abs(v - double(float(v))) > 8 * std::numeric_limits<double>::epsilon() * std::abs(v)) append_double(b_, v);
-        else append_as_float(b_, v);
+        if (exact && std::abs(v - double(float(v))) > 8 * std::numeric_limits<double>::epsilon() * std::abs(v)) append_double(b_, v, o_.digits);
+        else append_as_float(b_, v, o_.digits);
       }
     b_ += "\"/>\n";
   }
@@ -140,7 +140,7 @@ class Writer {
       for (int k = 0; k < 2; ++k) {
         pad();
         b_ += "<transform time=\"";
-        append_as_float(b_, float(k ? s_.render.shutter_close : s_.render.shutter_open));
+        append_as_float(b_, float(k ? s_.render.shutter_close : s_.render.shutter_open), o_.digits);
         b_ += "\">\n";
         ++indent_;
         matrix((k ? t.end() : t.start) * post, exact);
@@ -242,9 +242,9 @@ class Writer {
         if (p.spelled_type == "wavelengths") {
           for (size_t i = 0; i + 1 < p.floats.size(); i += 2) {
             if (i) b_ += ", ";
-            append_float(b_, p.floats[i]);
+            append_float(b_, p.floats[i], o_.digits);
             b_ += ':';
-            append_float(b_, p.floats[i + 1]);
+            append_float(b_, p.floats[i + 1], o_.digits);
           }
         } else {
           numbers(p.floats, 0, p.floats.size(), ", ");
@@ -254,11 +254,11 @@ class Writer {
       case ParamType::Blackbody:
         tag_open("blackbody", p.name);
         b_ += " temperature=\"";
-        if (!p.floats.empty()) append_float(b_, p.floats[0]);
+        if (!p.floats.empty()) append_float(b_, p.floats[0], o_.digits);
         b_ += '"';
         if (p.floats.size() > 1) {
           b_ += " scale=\"";
-          append_float(b_, p.floats[1]);
+          append_float(b_, p.floats[1], o_.digits);
           b_ += '"';
         }
         b_ += "/>\n";
@@ -269,11 +269,11 @@ class Writer {
         for (size_t i = 0; i + 2 < p.floats.size(); i += 3) {
           tag_open(p.type == ParamType::Point3 ? "point" : "vector", p.name);
           b_ += " x=\"";
-          append_float(b_, p.floats[i]);
+          append_float(b_, p.floats[i], o_.digits);
           b_ += "\" y=\"";
-          append_float(b_, p.floats[i + 1]);
+          append_float(b_, p.floats[i + 1], o_.digits);
           b_ += "\" z=\"";
-          append_float(b_, p.floats[i + 2]);
+          append_float(b_, p.floats[i + 2], o_.digits);
           b_ += "\"/>\n";
         }
         return;

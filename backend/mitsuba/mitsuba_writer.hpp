@@ -19,6 +19,7 @@ namespace scenec {
 struct MitsubaWriteOptions {
   Dialect target = Dialect::Mitsuba3;
   std::string header_comment;  // printed as an XML comment
+  int digits = 0;              // significant digits of every number (0: shortest that reads back exactly)
 };
 
 void write_mitsuba(const Scene& scene, OutputSink& out, const MitsubaWriteOptions& opts);

@@ -115,7 +115,7 @@ class Writer {
     for (int c = 0; c < 4; ++c)
       for (int r = 0; r < 4; ++r) {
         *b_ += ' ';
-        append_as_float((*b_), std::abs(m(r, c)) <= tiny ? 0.0 : m(r, c));
+        append_as_float((*b_), std::abs(m(r, c)) <= tiny ? 0.0 : m(r, c), o_.digits);
       }
     *b_ += " ]\n";
   }
@@ -139,9 +139,9 @@ class Writer {
     } else if (lux()) {  // LuxRender: a motion block with the two keyframes at their times
       b_->append(size_t(indent_) * 4, ' ');
       *b_ += "MotionBegin [ ";
-      append_as_float((*b_), s_->render.shutter_open);
+      append_as_float((*b_), s_->render.shutter_open, o_.digits);
       *b_ += ' ';
-      append_as_float((*b_), s_->render.shutter_close);
+      append_as_float((*b_), s_->render.shutter_close, o_.digits);
       *b_ += " ]\n";
       ++indent_;
       matrix(t.start);
@@ -281,7 +281,7 @@ void Writer::param(const Param& p) {
   if (n > 16) *b_ += "\n    ";
   if (!p.floats.empty())
     append_numbers((*b_), p.floats.data(), p.floats.size(), per_line, o_.threads,
-                   [](std::string& s, float f) { append_float(s, f); });
+                   [d = o_.digits](std::string& s, float f) { append_float(s, f, d); });
   if (!p.ints.empty() && p.type != ParamType::Bool)
     append_numbers((*b_), p.ints.data(), p.ints.size(), n > 16 ? 12 : 0, o_.threads, [](std::string& s, int32_t i) {
       char buf[16];
@@ -564,9 +564,9 @@ void Writer::header() {
     }
   if (r.transform_times_given && !lux()) {  // LuxRender gives the times in each MotionBegin
     *b_ += "TransformTimes ";
-    append_as_float((*b_), r.shutter_open);
+    append_as_float((*b_), r.shutter_open, o_.digits);
     *b_ += ' ';
-    append_as_float((*b_), r.shutter_close);
+    append_as_float((*b_), r.shutter_close, o_.digits);
     *b_ += '\n';
   }
   // Media first: the camera may sit in one, and MakeNamedMedium is allowed anywhere.

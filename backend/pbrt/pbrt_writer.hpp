@@ -18,6 +18,7 @@ struct PbrtWriteOptions {
   Dialect target = Dialect::PbrtV4;
   std::string header_comment;  // printed first as `# ...` lines
   unsigned threads = 2;        // for formatting large arrays and pieces of the world
+  int digits = 0;              // significant digits of every number (0: shortest that reads back exactly)
   size_t round_weight = size_t(1) << 19;  // values per round of parallel printing
   size_t parallel_min_values = 256;        // mean values per shape below which one thread prints
   // With Scene::include_outputs planned (--includes=keep): opens the output of an included

@@ -1,5 +1,7 @@
 #include <doctest/doctest.h>
 
+#include <thread>
+
 #include "ir/diagnostics.hpp"
 #include "ir/source_manager.hpp"
 
@@ -42,6 +44,40 @@ TEST_CASE("-Wno- silences a group, -Werror promotes warnings") {
   o2.disabled.insert(Group::Invalid);
   DiagnosticEngine d2(o2);
   CHECK(d2.error(Group::Invalid, {}, "x", "bad"));
+}
+
+TEST_CASE("--materials=exact: approximations reported inside a material's scope are errors") {
+  DiagnosticOptions o;
+  o.exact_materials = true;
+  DiagnosticEngine d(o);
+  d.warning(Group::Approximated, {}, "a", "a light, approximated");  // no scope: stays a warning
+  {
+    SubjectScope about(Subject::Material);
+    d.warning(Group::Approximated, {}, "b", "a material, approximated");
+    d.warning(Group::Unsupported, {}, "c", "a material's parameter, dropped");
+    d.warning(Group::UnusedParameter, {}, "d", "unused by the source renderer");  // not a loss of the conversion
+    {
+      SubjectScope inner(Subject::None);
+      d.warning(Group::Approximated, {}, "e", "inside, about something else");
+    }
+    d.warning(Group::Approximated, {}, "f", "the material again");  // the outer scope is back
+    // Another thread (a streamed conversion's parser) has its own subject.
+    std::thread([&] { d.warning(Group::Approximated, {}, "g", "other thread"); }).join();
+  }
+  d.warning(Group::Approximated, {}, "h", "after the scope");
+  std::vector<std::string> errors;
+  for (const Diagnostic& x : d.all())
+    if (x.severity == Severity::Error) errors.push_back(x.key);
+  CHECK(errors == std::vector<std::string>{"b", "c", "f"});
+  CHECK(d.all()[1].message.find("--materials=exact") != std::string::npos);
+  // Without the switch the same scope changes nothing.
+  DiagnosticEngine n;
+  {
+    SubjectScope about(Subject::Material);
+    n.warning(Group::Approximated, {}, "b", "a material, approximated");
+  }
+  CHECK(n.error_count() == 0);
+  CHECK(n.all()[0].subject == Subject::Material);
 }
 
 TEST_CASE("JSON rendering escapes and counts") {
