@@ -268,13 +268,63 @@ void Converter::material(Material& m) {
     if (auto q = renamed(in.get({"sigma"}), "sigma")) out.add(*q);
     t = "matte";
   } else if (t == "plastic" || t == "substrate" || t == "uber") {
-    keep("Kd", "Kd", {0.25f, 0.25f, 0.25f});
-    keep("Ks", "Ks", {0.25f, 0.25f, 0.25f});
-    roughness(t == "substrate" ? 0.1 : 0.1);
-    if (t == "uber") in.consume({"Kr", "Kt", "index", "opacity"});
-    d_.warning(Group::Approximated, m.loc, t,
-               fmt::format("{} -> glossy: a microfacet coat over a diffuse base (LuxRender's Schlick coating)", t));
-    t = "glossy";
+    // LuxRender's glossy Ks, like pbrt-v3 substrate's, is Schlick's reflectance at normal
+    // incidence. pbrt-v3's plastic and uber instead scale a dielectric Fresnel term by Ks
+    // (plastic: index 1.5; uber: its "index"; plastic.cpp, uber.cpp): their Ks becomes
+    // Ks x ((n-1)/(n+1))^2, the same reflectance at normal incidence. A specular part of
+    // 0 leaves only the diffuse base: LuxRender's matte, exactly.
+    const bool scaled = t != "substrate";
+    const double n = t == "uber" ? in.num({"index", "eta"}).value_or(1.5) : 1.5;
+    const double r0 = std::pow((n - 1) / (n + 1), 2);
+    const float def = t == "substrate" ? 0.5f : 0.25f;  // pbrt-v3's Kd and Ks defaults
+    const Param* ks = in.get({"Ks"});
+    std::optional<std::array<float, 3>> ks_rgb;
+    if (!ks) ks_rgb = std::array<float, 3>{def, def, def};
+    else if (ks->type == ParamType::Rgb && ks->floats.size() == 3) ks_rgb = std::array<float, 3>{ks->floats[0], ks->floats[1], ks->floats[2]};
+    else if (ks->type == ParamType::Float && ks->floats.size() == 1) ks_rgb = std::array<float, 3>{ks->floats[0], ks->floats[0], ks->floats[0]};
+    auto zero = [&](const char* name) {
+      const Param* q = in.get({name});
+      if (!q) return true;  // uber's Kr and Kt default to 0
+      if (q->type == ParamType::Texture || q->floats.empty()) return false;
+      for (float v : q->floats) if (v != 0) return false;
+      return true;
+    };
+    if (t == "uber") {
+      for (const char* layer : {"Kr", "Kt"})
+        if (!zero(layer))
+          d_.warning(Group::Unsupported, in.get({layer})->loc, layer,
+                     fmt::format("uber's \"{}\" (a perfectly specular {} layer) has no LuxRender glossy part: dropped", layer,
+                                 std::string_view(layer) == "Kr" ? "reflection" : "transmission"));
+      const Param* o = in.get({"opacity"});
+      bool opaque = !o || o->type != ParamType::Texture;
+      if (o) for (float v : o->floats) opaque = opaque && v == 1;
+      if (!opaque)
+        d_.warning(Group::Unsupported, o->loc, "opacity", "uber's \"opacity\" is not converted: the material is opaque");
+      in.consume({"Kr", "Kt", "index", "eta", "opacity"});
+    }
+    if (ks_rgb && (*ks_rgb)[0] == 0 && (*ks_rgb)[1] == 0 && (*ks_rgb)[2] == 0) {
+      keep("Kd", "Kd", {def, def, def});
+      in.consume({"Ks", "roughness", "uroughness", "vroughness"});
+      t = "matte";
+    } else {
+      keep("Kd", "Kd", {def, def, def});
+      if (ks_rgb && scaled) {
+        out.add(ParamList::make_typed(ParamType::Rgb, "Ks",
+                                      {float((*ks_rgb)[0] * r0), float((*ks_rgb)[1] * r0), float((*ks_rgb)[2] * r0)}, m.loc));
+        in.consume({"Ks"});
+      } else {
+        if (ks && scaled)
+          d_.warning(Group::Approximated, ks->loc, "Ks",
+                     fmt::format("{}'s Ks scales a Fresnel term, LuxRender's is the reflectance itself: a textured or "
+                                 "spectral Ks is passed as it is",
+                                 t));
+        keep("Ks", "Ks", {def, def, def});
+      }
+      roughness(0.1);
+      d_.warning(Group::Approximated, m.loc, t,
+                 fmt::format("{} -> glossy: a microfacet coat over a diffuse base (LuxRender's Schlick coating)", t));
+      t = "glossy";
+    }
   } else if (t == "glass") {
     keep("Kr", "Kr", {1, 1, 1});
     keep("Kt", "Kt", {1, 1, 1});

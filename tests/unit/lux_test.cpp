@@ -328,6 +328,38 @@ WorldEnd
   CHECK_MESSAGE(back->ok, back->diagnostics());
 }
 
+TEST_CASE("pbrt -> LuxRender: plastic and uber Ks scale a Fresnel term, glossy's Ks is the reflectance; no specular part is matte") {
+  auto p = parse_pbrt(R"(WorldBegin
+MakeNamedMaterial "plastic" "string type" "plastic" "rgb Kd" [0.5 0.5 0.5] "rgb Ks" [0.5 0.25 1]
+MakeNamedMaterial "uber" "string type" "uber" "rgb Ks" [1 1 1] "float index" 2 "rgb Kr" [0.3 0.3 0.3]
+MakeNamedMaterial "flat" "string type" "uber" "rgb Kd" [0.6 0.6 0.6] "rgb Ks" [0 0 0] "float roughness" 0.3
+MakeNamedMaterial "substrate" "string type" "substrate"
+WorldEnd
+)", "p.pbrt", Dialect::PbrtV3);
+  REQUIRE(p->ok);
+  PassContext ctx{p->scene, p->diags};
+  pbrt_to_lux(ctx);
+  const Scene& s = p->scene;
+  auto material = [&](const char* n) -> const Material& { return s.materials[s.find_material(n)]; };
+  // pbrt-v3's plastic: Ks x FresnelDielectric(1.5): 0.04 Ks at normal incidence.
+  CHECK(material("plastic").type == "glossy");
+  const auto& ks = material("plastic").params.find("Ks")->floats;
+  REQUIRE(ks.size() == 3);
+  CHECK(ks[0] == doctest::Approx(0.02));
+  CHECK(ks[1] == doctest::Approx(0.01));
+  CHECK(ks[2] == doctest::Approx(0.04));
+  // uber with its own index: ((2-1)/(2+1))^2 = 1/9; its Kr layer is reported dropped.
+  CHECK(material("uber").params.find("Ks")->floats[0] == doctest::Approx(1.0 / 9));
+  CHECK(p->diagnostics().find("uber's \"Kr\"") != std::string::npos);
+  // No specular part: the diffuse base alone, LuxRender's matte.
+  CHECK(material("flat").type == "matte");
+  CHECK(material("flat").params.find("Kd")->floats[0] == 0.6f);
+  CHECK_FALSE(material("flat").params.find("uroughness"));
+  // substrate's Ks is already Schlick's reflectance; its defaults are 0.5 (substrate.cpp).
+  CHECK(material("substrate").params.find("Ks")->floats[0] == 0.5f);
+  CHECK(material("substrate").params.find("Kd")->floats[0] == 0.5f);
+}
+
 TEST_CASE("LuxRender -> pbrt: glass2 takes its index from its shapes' interior volume; metal2 from its fresnel texture") {
   auto l = lux_as_pbrt(R"(MakeNamedVolume "water" "clear" "float fresnel" [1.33] "color absorption" [0 0 0]
 WorldBegin
