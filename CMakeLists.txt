@@ -17,6 +17,14 @@ if(SCENEC_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
   add_compile_definitions(SCENEC_FREE_AT_EXIT)
 endif()
+# libFuzzer (tests/fuzz/run.sh, with clang): coverage for every file, the sanitizers, and
+# the fuzz_<target> binaries (tests/CMakeLists.txt).
+option(SCENEC_FUZZ "Build the libFuzzer targets (clang) with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(SCENEC_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(SCENEC_FREE_AT_EXIT)
+endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 # Precompiled standard, fmt and Eigen headers: parsing them took about 2 s of the 4 to 10 s
@@ -125,9 +133,9 @@ add_library(scenec_backend STATIC
 target_link_libraries(scenec_backend PUBLIC scenec_ir Threads::Threads PRIVATE OpenEXR::OpenEXR ${STB_LIBRARY})
 scenec_precompile(scenec_backend)
 
-# driver: the command line.
-add_executable(scenec
-  driver/main.cpp
+# driver: the command line, as a library (the fuzz targets drive the same conversions)
+# and the executable.
+add_library(scenec_driver STATIC
   driver/options.cpp
   driver/pipeline.cpp
   driver/conversion_steps.cpp
@@ -138,9 +146,11 @@ add_executable(scenec
   driver/progress_line.cpp
   driver/diff_command.cpp
 )
-target_link_libraries(scenec PRIVATE scenec_frontend scenec_passes scenec_backend CLI11::CLI11)
-target_compile_definitions(scenec PRIVATE SCENEC_VERSION="${PROJECT_VERSION}")
-scenec_precompile(scenec)
+target_link_libraries(scenec_driver PUBLIC scenec_frontend scenec_passes scenec_backend CLI11::CLI11)
+target_compile_definitions(scenec_driver PUBLIC SCENEC_VERSION="${PROJECT_VERSION}")
+scenec_precompile(scenec_driver)
+add_executable(scenec driver/main.cpp)
+target_link_libraries(scenec PRIVATE scenec_driver)
 
 enable_testing()
 add_subdirectory(tests)

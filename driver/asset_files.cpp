@@ -62,6 +62,7 @@ bool copy_assets(const Scene& scene, const SourceManager& sm, const fs::path& ou
     const fs::path to = out_dir / a.to;
     if (fs::equivalent(a.from, to, ec)) continue;  // already there
     if (is_an_input(sm, to)) return (err = to.string() + " is an input of this conversion", false);
+    if (!fs::is_regular_file(a.from, ec)) return (err = a.from + ": not a regular file", false);
     std::ifstream in(a.from, std::ios::binary);
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (!in.good() && !in.eof()) return (err = a.from + ": cannot be read", false);

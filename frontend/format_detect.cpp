@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 #include <fstream>
+
+#include "ir/source_manager.hpp"
 
 namespace scenec {
 namespace {
@@ -45,10 +48,18 @@ std::optional<Format> detect_format(const std::string& path) {
   if (ends_with(path, ".xml")) return Format::Mitsuba;
   if (ends_with(path, ".lxs") || ends_with(path, ".lxo") || ends_with(path, ".lxm")) return Format::Lux;
   // No telling extension (Bitterli's `lux_teapot`): look at the first word.
-  std::ifstream in(path, std::ios::binary);
   std::string head(4096, '\0');
-  in.read(head.data(), std::streamsize(head.size()));
-  head.resize(size_t(in.gcount()));
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec)) {
+    // A piped input (`<(...)`): through load_file, which reads it once and keeps it for the parse.
+    LoadResult r = load_file(path, uint64_t(8) << 30, FileKind::Named);
+    if (!r.buffer) return std::nullopt;
+    head = std::string(r.buffer->text().substr(0, 4096));
+  } else {
+    std::ifstream in(path, std::ios::binary);
+    in.read(head.data(), std::streamsize(head.size()));
+    head.resize(size_t(in.gcount()));
+  }
   if (head.size() >= 2 && uint8_t(head[0]) == 0x1f && uint8_t(head[1]) == 0x8b) return Format::Pbrt;
   size_t i = 0;
   while (i < head.size()) {

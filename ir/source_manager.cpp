@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <map>
+#include <mutex>
 
 #include <fmt/format.h>
 
@@ -80,10 +82,22 @@ std::shared_ptr<FileBuffer> make_string_buffer(std::string text) {
   return std::make_shared<StringBuffer>(std::move(text));
 }
 
-LoadResult load_file(const std::string& path, uint64_t max_bytes) {
+LoadResult load_file(const std::string& path, uint64_t max_bytes, FileKind kind) {
+  // Looked at before opening: opening a FIFO blocks until someone writes to it.
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode) && kind == FileKind::Referenced)
+    return {nullptr, "not a regular file (a device or pipe is read only as the input itself)"};
+  // A pipe can be read once, but the driver looks at the input more than once (the format,
+  // then a streamed try that may start again whole): what was read is kept for the process.
+  static std::mutex streams_mutex;
+  static std::map<std::string, std::shared_ptr<FileBuffer>> streams;
+  const bool stream = ::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode);
+  if (stream) {
+    std::lock_guard lock(streams_mutex);
+    if (auto it = streams.find(path); it != streams.end()) return {it->second, {}};
+  }
   int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) return {nullptr, fmt::format("cannot open: {}", errno_text())};
-  struct stat st {};
   if (fstat(fd, &st) != 0) {
     std::string e = errno_text();
     ::close(fd);
@@ -93,19 +107,32 @@ LoadResult load_file(const std::string& path, uint64_t max_bytes) {
     ::close(fd);
     return {nullptr, "is a directory"};
   }
+  if (!S_ISREG(st.st_mode) && kind == FileKind::Referenced) {
+    ::close(fd);
+    return {nullptr, "not a regular file (a device or pipe is read only as the input itself)"};
+  }
   unsigned char magic[2] = {0, 0};
   ssize_t got = ::pread(fd, magic, 2, 0);
   if (got == 2 && magic[0] == 0x1f && magic[1] == 0x8b) {
     ::close(fd);
     return load_gzip(path, max_bytes);
   }
-  if (!S_ISREG(st.st_mode)) {  // a pipe or device: read it whole
+  if (!S_ISREG(st.st_mode)) {  // a pipe or device: read it whole, up to the limit (/dev/zero never ends)
     std::string out;
     char chunk[1 << 16];
     ssize_t n;
-    while ((n = ::read(fd, chunk, sizeof chunk)) > 0) out.append(chunk, size_t(n));
+    while ((n = ::read(fd, chunk, sizeof chunk)) > 0) {
+      out.append(chunk, size_t(n));
+      if (out.size() > max_bytes) {
+        ::close(fd);
+        return {nullptr, fmt::format("not a regular file, and longer than the limit of {} bytes", max_bytes)};
+      }
+    }
     ::close(fd);
-    return {make_string_buffer(std::move(out)), {}};
+    auto buffer = make_string_buffer(std::move(out));
+    std::lock_guard lock(streams_mutex);
+    streams[path] = buffer;
+    return {buffer, {}};
   }
   if (st.st_size == 0) {
     ::close(fd);

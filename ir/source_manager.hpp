@@ -26,8 +26,11 @@ struct LoadResult {
 };
 
 // Reads a file (gzip when it starts with the gzip magic), refusing to expand gzip
-// input beyond `max_bytes`.
-LoadResult load_file(const std::string& path, uint64_t max_bytes = uint64_t(8) << 30);
+// input beyond `max_bytes`. Only the file the user named may be a pipe or a device
+// (`scenec <(gen) ...`), read up to `max_bytes`; a file a scene refers to must be a regular
+// one: "/dev/stdin" or a FIFO there would block, "/dev/zero" never end.
+enum class FileKind : uint8_t { Referenced, Named };
+LoadResult load_file(const std::string& path, uint64_t max_bytes = uint64_t(8) << 30, FileKind kind = FileKind::Referenced);
 // A buffer that owns a string (tests, stdin, generated text).
 std::shared_ptr<FileBuffer> make_string_buffer(std::string text);
 

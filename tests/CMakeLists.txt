@@ -42,3 +42,20 @@ add_test(NAME golden COMMAND bash ${CMAKE_SOURCE_DIR}/tests/golden/run_golden.sh
 add_test(NAME cli COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli_test.sh $<TARGET_FILE:scenec>)
 add_test(NAME stream COMMAND bash ${CMAKE_SOURCE_DIR}/tests/stream_test.sh $<TARGET_FILE:scenec>)
 add_test(NAME support-table COMMAND bash ${CMAKE_SOURCE_DIR}/tests/support_table_test.sh $<TARGET_FILE:scenec>)
+
+# Fuzz targets (issue #7, tests/fuzz/): always built into fuzz_replay, with which the suite
+# replays every kept input and the seeds; with SCENEC_FUZZ (clang: tests/fuzz/run.sh) also
+# as libFuzzer binaries, one per target.
+add_library(scenec_fuzz_targets STATIC fuzz/fuzz_targets.cpp)
+target_link_libraries(scenec_fuzz_targets PUBLIC scenec_driver)
+add_executable(fuzz_replay fuzz/replay_main.cpp)
+target_link_libraries(fuzz_replay PRIVATE scenec_fuzz_targets)
+add_test(NAME fuzz-regressions COMMAND bash ${CMAKE_SOURCE_DIR}/tests/fuzz/replay_test.sh $<TARGET_FILE:fuzz_replay>)
+if(SCENEC_FUZZ)
+  foreach(t pbrt lux mitsuba ply obj serialized image)
+    add_executable(fuzz_${t} fuzz/libfuzzer_main.cpp)
+    target_compile_definitions(fuzz_${t} PRIVATE SCENEC_FUZZ_TARGET="${t}")
+    target_link_libraries(fuzz_${t} PRIVATE scenec_fuzz_targets)
+    target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+endif()

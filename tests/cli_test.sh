@@ -171,6 +171,21 @@ contains diff-json '"agree": false'
 check diff-missing 3 "$scenec" diff "$scene" "$tmp/none.pbrt"
 check diff-usage 2 "$scenec" diff "$scene"
 
+# Files a scene refers to must be regular files: an Include or an image that is a FIFO or
+# a device is an error, not a hang (reading /dev/stdin or a FIFO blocks; /dev/zero never
+# ends). The input itself may be a pipe.
+mkfifo "$tmp/fifo"
+printf 'WorldBegin\nInclude "%s"\n' "$tmp/fifo" >"$tmp/fifo-include.pbrt"
+check include-fifo 1 timeout 20 "$scenec" --lint "$tmp/fifo-include.pbrt" --to pbrt-v4
+contains include-fifo-says "not a regular file"
+printf 'WorldBegin\nInclude "/dev/zero"\n' >"$tmp/zero-include.pbrt"
+check include-device 1 timeout 20 "$scenec" --lint "$tmp/zero-include.pbrt" --to pbrt-v4
+printf 'WorldBegin\nTexture "t" "spectrum" "imagemap" "string filename" "%s"\n' "$tmp/fifo" >"$tmp/fifo-image.pbrt"
+check image-fifo 0 timeout 20 "$scenec" "$tmp/fifo-image.pbrt" --to mitsuba-3 -o "$tmp/fifo-out/s.xml"
+contains image-fifo-says "is not a file here"
+check input-pipe 0 "$scenec" <(cat "$scene") --to pbrt-v4 -o "$tmp/from-pipe.pbrt" -q
+cmp -s <(grep -v '^#' "$tmp/a.pbrt") <(grep -v '^#' "$tmp/from-pipe.pbrt") && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: a piped input converts differently"; }
+
 # --materials=exact: every material without an exact equivalent is an error (with its
 # place), even with -q, and nothing is written; a scene whose materials all carry exactly
 # gives the same bytes as without the switch; other approximations stay warnings.

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <charconv>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 
@@ -34,6 +35,10 @@ ImageFormat sniff(std::string_view b) {
 }
 
 bool read_bytes(const std::string& path, std::string& bytes, std::string& err, size_t limit = size_t(-1)) {
+  // A scene's image must be a regular file: "/dev/stdin" or a FIFO would block.
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    return (err = "is not a regular file", false);
   std::ifstream in(path, std::ios::binary);
   if (!in) return (err = "cannot be opened", false);
   in.seekg(0, std::ios::end);

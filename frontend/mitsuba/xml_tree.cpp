@@ -280,7 +280,7 @@ const std::string* XmlNode::attribute(std::string_view name) const {
 
 std::unique_ptr<XmlScene> load_xml_scene(const std::string& path, SourceManager& sm, DiagnosticEngine& diags,
                                          const XmlOptions& opts) {
-  LoadResult r = load_file(path);
+  LoadResult r = load_file(path, uint64_t(8) << 30, FileKind::Named);
   if (!r.buffer) {
     diags.error(Group::Io, {}, path, fmt::format("cannot read \"{}\": {}", path, r.error));
     return nullptr;

@@ -632,7 +632,7 @@ namespace scenec::pbrt {
 
 bool parse_file(const std::string& path, Scene& scene, SourceManager& sm, DiagnosticEngine& diags,
                 const FrontendOptions& opts) {
-  LoadResult r = load_file(path, opts.max_gzip_bytes);
+  LoadResult r = load_file(path, opts.max_gzip_bytes, FileKind::Named);
   if (!r.buffer) {
     diags.error(Group::Io, {}, path, fmt::format("cannot read \"{}\": {}", path, r.error));
     return false;

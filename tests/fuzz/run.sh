@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Fuzzes every target (or those named) for SECONDS each with libFuzzer, under AddressSanitizer
+# and UndefinedBehaviorSanitizer: installs clang and its runtime if missing, builds into
+# build-fuzz/, seeds each target from corpus/, tests/ and ../shared/corpus (file endings as
+# `fuzz_replay --list` gives them), and keeps what it finds in tests/fuzz/regressions/<target>/
+# (the test suite replays those: tests/fuzz/replay_test.sh). Prints the executions per target.
+#   bash tests/fuzz/run.sh [SECONDS=300] [TARGET...]
+set -euo pipefail
+top=$(cd "$(dirname "$0")/../.." && pwd)
+secs=${1:-300}
+shift || true
+missing=""
+for p in clang libclang-rt-14-dev; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
+done
+if [ -n "$missing" ]; then
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq $missing >/dev/null
+fi
+SCENEC_DEPS_ONLY=1 bash "$top/driver/install-deps.sh"  # the libraries
+b="$top/build-fuzz"
+CXX=clang++ cmake -S "$top" -B "$b" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSCENEC_FUZZ=ON >/dev/null
+cmake --build "$b" -j "$(nproc)" >/dev/null
+targets=("$@")
+[ ${#targets[@]} -eq 0 ] && mapfile -t targets < <("$b/tests/fuzz_replay" --list | cut -d' ' -f1)
+for t in "${targets[@]}"; do
+  endings=$("$b/tests/fuzz_replay" --list | awk -v t="$t" '$1 == t { $1 = ""; print }')
+  work="$b/fuzz-corpus/$t"
+  seeds="$b/fuzz-seeds/$t"
+  mkdir -p "$work" "$seeds" "$top/tests/fuzz/regressions/$t"
+  for e in $endings; do
+    for dir in "$top/corpus" "$top/tests" "$top/../shared/corpus"; do
+      [ -d "$dir" ] && find "$dir" -name "*$e" -size -1M -not -path '*/regressions/*' -exec cp -n {} "$seeds/" \; 2>/dev/null || true
+    done
+  done
+  log="$b/fuzz-$t.log"
+  "$b/tests/fuzz_$t" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
+    -artifact_prefix="$top/tests/fuzz/regressions/$t/" "$work" "$seeds" "$top/tests/fuzz/regressions/$t" >"$log" 2>&1 || true
+  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1)
+  found=$(ls "$top/tests/fuzz/regressions/$t" | wc -l)
+  echo "fuzz $t: ${runs:-?} executions in $secs s; $found kept inputs in tests/fuzz/regressions/$t (log: $log)"
+done
