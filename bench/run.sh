@@ -55,6 +55,12 @@ for scene in meshes blocks; do
     rm -rf "$work/m3"
     read -r t m < <(run "$b/scenec" "$f" --to mitsuba-3 -o "$work/m3/$scene.xml" -q --stream-window 0)
     row "v3 -> Mitsuba 3 (PLY), whole" "" "$t" "$m"
+    rm -rf "$work/lux"
+    read -r t m < <(run "$b/scenec" "$f" --to lux -o "$work/lux/$scene.lxs" -q --mesh-format=ply)
+    row "v3 -> LuxRender, meshes to PLY" "" "$t" "$m"
+    rm -rf "$work/lux"
+    read -r t m < <(run "$b/scenec" "$f" --to lux -o "$work/lux/$scene.lxs" -q)
+    row "v3 -> LuxRender, inline meshes" "" "$t" "$m"
   fi
 done
 # Meshes that a conversion from Mitsuba reads itself (OBJ): each is written as PLY and

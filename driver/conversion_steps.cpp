@@ -38,7 +38,7 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
   // A streamed conversion's passes: pbrt to Mitsuba splits before "pbrt-to-mitsuba"; pbrt
   // to pbrt runs everything per window (and nothing after).
   const bool per_window = stage != PassStage::Merged;
-  if (stage == PassStage::Merged && !is_mitsuba_target(o)) return;
+  if (stage == PassStage::Merged && !merges_windows(o, source)) return;
   const Dialect input_dialect = source;
   // How the source renderer reads its environment maps, before any pass renames them.
   if (o.to && !o.emit_ir && per_window) pm.add("mark-environment-maps", mark_environment_maps);
@@ -134,15 +134,12 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
       pm.add("legalize-pbrt", legalize_pbrt);
     }
   } else if (o.to) {
-    add_pbrt_conversion_passes(pm, source, target);
+    if (per_window) add_pbrt_conversion_passes(pm, source, target);
   } else {
     pm.add("check-pbrt-params", check_pbrt_params);
   }
-  if (to_lux) {
-    pm.add("pbrt-to-lux", pbrt_to_lux);
-    pm.add("check-lux-output", check_and_drop_unread_params);  // nothing LuxRender does not read is written
-  }
-  if (writing && o.mesh_format == "ply" && !o.output.empty() && !is_mitsuba_target(o)) {
+  auto plan_ply = [&] {
+    if (!writing || o.mesh_format != "ply" || o.output.empty() || is_mitsuba_target(o)) return;
     PlyPlanOptions po;
     po.folder = out_path.stem().string() + "-meshes";
     po.min_triangles = o.ply_min_triangles;
@@ -150,6 +147,17 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
     pm.add("plan-ply-meshes", [po, next = std::make_shared<size_t>(0)](PassContext& c) {
       *next = plan_ply_meshes(c, po, *next);
     });
+  };
+  if (to_lux) {
+    // Meshes to PLY before pbrt-to-lux, which makes LuxRender "mesh" shapes of the
+    // trianglemeshes; streamed, the window ends here (LuxRender's volume integrator depends on
+    // every medium of the scene, so the scene is converted and printed whole, at the end).
+    if (per_window) plan_ply();
+    if (stage == PassStage::Window) return;
+    pm.add("pbrt-to-lux", pbrt_to_lux);
+    pm.add("check-lux-output", check_and_drop_unread_params);  // nothing LuxRender does not read is written
+  } else if (per_window) {
+    plan_ply();
   }
   if (writing || (o.lint && o.to)) {
     // Last: the references are final, and the meshes the passes write are known.
@@ -206,6 +214,10 @@ Dialect target_dialect(const Options& o, Dialect source) {
     case Format::Mitsuba3: return Dialect::Mitsuba3;
     default: return Dialect::PbrtV4;
   }
+}
+
+bool merges_windows(const Options& o, Dialect source) {
+  return is_mitsuba_target(o) || (o.to == Format::Lux && source != Dialect::Lux);
 }
 
 bool is_mitsuba_target(const Options& o) {

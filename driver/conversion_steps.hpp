@@ -18,8 +18,8 @@ namespace scenec {
 
 // Which passes: all of them (a whole scene), or those of a streamed conversion: per window,
 // then once over what the windows left. pbrt to pbrt runs everything per window; pbrt to
-// Mitsuba runs the pbrt passes and writes the meshes per window, and converts to Mitsuba
-// once (Mitsuba's XML is one tree: it is printed whole, without the mesh data).
+// Mitsuba or LuxRender runs the pbrt passes and writes the meshes per window, and converts
+// once (merges_windows: printed whole, without the mesh data written as PLY).
 enum class PassStage { Whole, Window, Merged };
 
 // The passes from the source (pbrt in `source`, or Mitsuba) to what `o` asks for.
@@ -45,6 +45,11 @@ Dialect target_dialect(const Options& o, Dialect source);
 
 PbrtWriteOptions pbrt_write_options(const Options& o, Dialect source_dialect);
 MitsubaWriteOptions mitsuba_write_options(const Options& o, Dialect source_dialect);
+
+// Streamed, whether the windows are merged and printed whole at the end (pbrt to Mitsuba,
+// whose XML is one tree, and to LuxRender, whose volume integrator depends on the whole
+// scene) rather than printed one by one (pbrt to pbrt).
+bool merges_windows(const Options& o, Dialect source);
 
 // --to mitsuba, mitsuba-0.6 or mitsuba-3 ("mitsuba" writes Mitsuba 3).
 bool is_mitsuba_target(const Options& o);

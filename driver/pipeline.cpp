@@ -239,10 +239,7 @@ int run_pipeline(const Options& o) {
     return kExitUnsupported;
   }
   const bool mitsuba_in = *src == Format::Mitsuba || *src == Format::Mitsuba06 || *src == Format::Mitsuba3;
-  const bool lux_in = *src == Format::Lux;
   const bool mitsuba_out = o.to && (*o.to == Format::Mitsuba || *o.to == Format::Mitsuba06 || *o.to == Format::Mitsuba3);
-  const bool lux_out = o.to && *o.to == Format::Lux;
-  (void)lux_in;
   if (mitsuba_out && !mitsuba_in && o.output.empty() && !o.lint && !o.emit_ir) {
     std::cerr << "scenec: error: converting pbrt to Mitsuba needs -o: triangle meshes are written as PLY files next to it\n";
     return kExitUsage;
@@ -253,7 +250,7 @@ int run_pipeline(const Options& o) {
   std::error_code ec;
   const bool writes_one_file = o.to && !o.output.empty() && o.output != "-" && o.includes == "flatten" &&
                                !fs::equivalent(o.input, o.output, ec);  // that refusal is the whole-scene path's
-  const bool stream = is_pbrt(*src) && !lux_out && !o.emit_ir && o.stream_window > 0 && (o.lint || writes_one_file);
+  const bool stream = is_pbrt(*src) && !o.emit_ir && o.stream_window > 0 && (o.lint || writes_one_file);
   if (stream)
     if (auto code = Run(o, *src, true).go()) return *code;
   return *Run(o, *src, false).go();

@@ -76,7 +76,7 @@ void StreamedConversion::run(Task& t) {
       std::lock_guard lock(mutex_);
       converted_.push_back(std::move(t.window));
     }
-  } else if (mitsuba_) {
+  } else if (merged_) {
     merge_.materials_moved(t.moved);
   } else if (writer_) {
     writer_->materials_moved(t.moved);
@@ -88,17 +88,17 @@ void StreamedConversion::convert(Scene& w) {
   if (!passes_) {
     source_ = w.dialect;  // before the passes change it
     passes_.emplace();
-    mitsuba_ = is_mitsuba_target(o_);
+    merged_ = merges_windows(o_, w.dialect);
     add_conversion_passes(*passes_, o_, false, w.dialect, sm_, input_, out_path_,
-                          mitsuba_ ? PassStage::Window : PassStage::Whole);
-    if (mitsuba_) {
+                          merged_ ? PassStage::Window : PassStage::Whole);
+    if (merged_) {
       merged_passes_.emplace();
       add_conversion_passes(*merged_passes_, o_, false, w.dialect, sm_, input_, out_path_, PassStage::Merged);
     }
   }
   PassContext ctx{w, pass_diags_};
   passes_->run(ctx, timer);
-  if (mitsuba_) {
+  if (merged_) {
     // The window's meshes are written now and their data freed; the rest waits for the end.
     const bool writing = !o_.lint && !diags_.error_count() && !pass_diags_.error_count() && error_.empty();
     if (writing) timer.time("write-meshes", [&] { return write_mesh_assets(w, out_path_.parent_path(), files_, error_); });
@@ -131,7 +131,7 @@ void StreamedConversion::convert(Scene& w) {
 bool StreamedConversion::finish(Scene& last, std::string& error) {
   push({std::make_unique<Scene>(std::move(last)), {}});
   stop_worker();
-  if (mitsuba_) {
+  if (merged_) {
     PassContext ctx{merge_.scene(), pass_diags_};
     merged_passes_->run(ctx, timer_);
   }
@@ -143,7 +143,7 @@ bool StreamedConversion::finish(Scene& last, std::string& error) {
     error = "the output is an input of this conversion; refusing to overwrite it";
     return false;
   }
-  if (mitsuba_) {
+  if (merged_) {
     Scene& s = merge_.scene();
     const bool ok = timer_.time("write-assets", [&] {
       return copy_assets(s, sm_, out_path_.parent_path(), files_, error, progress_, tally_) &&
@@ -151,7 +151,8 @@ bool StreamedConversion::finish(Scene& last, std::string& error) {
     });
     if (!ok || !out_.open(o_.output, error)) return false;
     timer_.time("write", [&] {
-      write_mitsuba(s, out_, mitsuba_write_options(o_, source_));
+      if (is_mitsuba_target(o_)) write_mitsuba(s, out_, mitsuba_write_options(o_, source_));
+      else write_pbrt(s, out_, pbrt_write_options(o_, source_));
       return 0;
     });
   } else {

@@ -1,8 +1,8 @@
 // pbrt to pbrt, window by window (pbrt::WindowSink): each window the parser hands over is
 // converted by the same passes as a whole scene and printed at once (or only checked, with
-// --lint), so that a big scene is never held whole. pbrt to Mitsuba: each window goes
-// through the pbrt passes and its meshes are written at once; the rest (no mesh data) is
-// merged, converted to Mitsuba and printed at the end. The output files appear only when
+// --lint), so that a big scene is never held whole. pbrt to Mitsuba or LuxRender: each
+// window goes through the pbrt passes and its PLY meshes are written at once; the rest
+// (no mesh data) is merged, converted and printed at the end. The output files appear only when
 // the whole conversion succeeded.
 #pragma once
 #include <condition_variable>
@@ -72,8 +72,9 @@ class StreamedConversion final : public pbrt::WindowSink {
   ProgressLine& progress_;
   AssetTally& tally_;
   std::optional<PassManager> passes_;
-  // pbrt to Mitsuba: the passes after the windows, and what they run on.
-  bool mitsuba_ = false;
+  // pbrt to Mitsuba or LuxRender (merges_windows): the passes after the windows, and what
+  // they run on.
+  bool merged_ = false;
   std::optional<PassManager> merged_passes_;
   WindowMerge merge_;
   OutputSink out_;

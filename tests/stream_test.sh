@@ -77,10 +77,11 @@ for f in $scenes; do
   if [ -n "${ASAN_OPTIONS:-}" ]; then
     [ $((k % 3)) -eq 0 ] || continue
     n=$((n + 1))
-    case $((k / 3 % 3)) in
+    case $((k / 3 % 4)) in
       0) compare "$f" pbrt-v4; lint_compare "$f" ;;
       1) compare "$f" pbrt-v3 ;;
       2) compare "$f" mitsuba-3 ;;
+      3) compare "$f" lux ;;
     esac
     continue
   fi
@@ -88,6 +89,7 @@ for f in $scenes; do
   compare "$f" pbrt-v4
   compare "$f" pbrt-v3
   compare "$f" mitsuba-3
+  compare "$f" lux
   lint_compare "$f"
 done
 echo "stream: $n scenes: $same_bytes byte-identical, $same_ir identical as IR"
@@ -139,6 +141,7 @@ compare "$tmp/carry.pbrt" pbrt-v3
 # not appear twice, and the shapes must keep their materials, emitters and instances.
 compare "$tmp/carry.pbrt" mitsuba-3
 compare "$tmp/carry.pbrt" mitsuba-0.6
+compare "$tmp/carry.pbrt" lux
 
 # An error in a late window: nothing is written, the exit code is that of the whole run.
 { cat "$tmp/carry.pbrt"; echo 'NamedMaterial "nowhere"'; } >"$tmp/late-error.pbrt"
@@ -180,6 +183,11 @@ compare "$tmp/objects.pbrt" mitsuba-3
 grep -c '<ref id="o1"' "$tmp/S/out.pbrt" | grep -qx 2 && ok || bad "streamed Mitsuba instances: $(grep -c 'instance' "$tmp/S/out.pbrt")"
 "$scenec" "$tmp/objects.pbrt" --to mitsuba-3 -o "$tmp/S/t.xml" --stream-window 1 --time-passes 2>&1 | grep -q merge-windows &&
   ok || bad "pbrt -> Mitsuba did not stream"
+# To LuxRender with --mesh-format=ply the meshes leave with their window too (LuxRender's
+# plymesh reads them); numbered as the whole conversion numbers them.
+compare "$tmp/objects.pbrt" lux --mesh-format=ply --ply-min-triangles 0
+[ "$(ls "$tmp/S/out-meshes" | wc -l)" -eq 6 ] && ok || bad "streamed LuxRender meshes: $(ls "$tmp/S/out-meshes")"
+grep -q '"plymesh"' "$tmp/S/out.pbrt" && ! grep -q '"mesh"' "$tmp/S/out.pbrt" && ok || bad "LuxRender --mesh-format=ply left inline meshes"
 
 echo "stream: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

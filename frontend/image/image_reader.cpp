@@ -53,7 +53,7 @@ bool read_bytes(const std::string& path, std::string& bytes, std::string& err, s
 
 bool size_ok(long long w, long long h, int c, std::string& err) {
   if (w <= 0 || h <= 0 || c <= 0 || c > 4) return (err = fmt::format("has an invalid size {}x{}x{}", w, h, c), false);
-  if (w * h > kMaxImagePixels)
+  if (w > kMaxImagePixels / h)  // w * h could overflow (fuzzing found a PFM of 1e16 x 1e12)
     return (err = fmt::format("is {}x{} pixels, more than scenec decodes ({})", w, h, kMaxImagePixels), false);
   return true;
 }
