@@ -91,6 +91,7 @@ scenec_precompile(scenec_frontend)
 add_library(scenec_passes STATIC
   passes/pbrt_schema.cpp
   passes/check_pbrt_params.cpp
+  passes/check_mesh_arrays.cpp
   passes/roughness.cpp
   passes/plugin_edit.cpp
   passes/plugin_walk.cpp

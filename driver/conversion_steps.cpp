@@ -11,6 +11,7 @@
 #include "frontend/image/image_reader.hpp"
 #include "frontend/mesh/obj_reader.hpp"
 #include "frontend/mesh/serialized_reader.hpp"
+#include "passes/check_mesh_arrays.hpp"
 #include "passes/check_pbrt_params.hpp"
 #include "passes/legalize_pbrt.hpp"
 #include "passes/check_mitsuba_params.hpp"
@@ -42,6 +43,8 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
   const Dialect input_dialect = source;
   // How the source renderer reads its environment maps, before any pass renames them.
   if (o.to && !o.emit_ir && per_window) pm.add("mark-environment-maps", mark_environment_maps);
+  // Inline meshes a renderer would reject (indices out of range...): errors, before anything.
+  if (!mitsuba_in && per_window) pm.add("check-mesh-arrays", check_mesh_arrays);
   // PLY meshes inlined first, in the source's vocabulary (pbrt's and LuxRender's "plymesh").
   if (o.mesh_format == "inline" && mitsuba_in && per_window) {
     pm.add("inline-ply-meshes", [](PassContext& c) {

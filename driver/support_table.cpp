@@ -106,9 +106,29 @@ Scene probe(Dialect d, PluginCategory c, const std::string& type, SourceLoc at, 
       // The least data that makes the shape a surface.
       if (type == "trianglemesh" || type == "loopsubdiv" || type == "bilinearmesh" || type == "mesh" ||
           type == "waldtrianglemesh" || type == "barytrianglemesh") {
-        sh.params.add(ParamList::make_typed(ParamType::Point3, "P", {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0}, at));
-        sh.params.add(ParamList::make_int("indices", type == "bilinearmesh" ? std::vector<int32_t>{0, 1, 2, 3} : std::vector<int32_t>{0, 1, 2}, at));
-        sh.params.items().back().looked_up = sh.params.items().front().looked_up = false;
+        const std::vector<int32_t> face = type == "bilinearmesh" ? std::vector<int32_t>{0, 1, 2, 3} : std::vector<int32_t>{0, 1, 2};
+        // The probed parameter itself, when it is one of the mesh's arrays, gets values that
+        // fit these 4 vertices and 1 face (else the mesh check rejects the probe).
+        auto fit = [&](const char* name, std::vector<float> f, std::vector<int32_t> i) {
+          for (Param& q : sh.params.items())
+            if (q.name == name && q.type != ParamType::Texture) {
+              if (!f.empty()) q.floats = f;
+              if (!i.empty()) q.ints = i;
+            }
+        };
+        fit("P", {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0}, {});
+        fit("indices", {}, face);
+        fit("triindices", {}, {0, 1, 2});
+        fit("quadindices", {}, {0, 1, 2, 3});
+        fit("uv", {0, 0, 1, 0, 0, 1, 1, 1}, {});
+        fit("st", {0, 0, 1, 0, 0, 1, 1, 1}, {});
+        fit("N", {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1}, {});
+        fit("S", {1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0}, {});
+        fit("faceIndices", {}, {0});
+        if (!sh.params.peek("P")) sh.params.add(ParamList::make_typed(ParamType::Point3, "P", {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0}, at));
+        if (!sh.params.peek("indices")) sh.params.add(ParamList::make_int("indices", face, at));
+        for (Param& q : sh.params.items())
+          if (q.name == "P" || q.name == "indices") q.looked_up = false;
       }
       s.shapes.push_back(std::move(sh));
       s.order.push_back({EntityRef::Kind::Shape, 0});

@@ -73,6 +73,11 @@ SubjectScope::~SubjectScope() { t_subject = outer_; }
 
 bool DiagnosticEngine::report(Diagnostic d) {
   if (d.subject == Subject::None) d.subject = t_subject;
+  // A message quotes names from the input; a hostile one (a 30 MB file name) is cut.
+  constexpr size_t kMaxMessage = 2000;
+  if (d.message.size() > kMaxMessage)
+    d.message = d.message.substr(0, kMaxMessage / 2) + fmt::format(" [... {} bytes ...] ", d.message.size() - kMaxMessage) +
+                d.message.substr(d.message.size() - kMaxMessage / 2);
   if (opts_.exact_materials && d.subject == Subject::Material && d.severity == Severity::Warning &&
       (d.group == Group::Approximated || d.group == Group::Unsupported)) {
     d.severity = Severity::Error;
@@ -154,9 +159,20 @@ std::string DiagnosticEngine::render_text(const SourceManager& sm, bool color) c
     if (err && d->loc.valid()) {
       std::string_view line = sm.line_text(d->loc);
       LineCol lc = sm.line_col(d->loc);
-      out += fmt::format("  {}\n  ", line);
+      // A long line (a mesh on one line, 30 MB of attribute) is shown around the column.
+      constexpr size_t kShown = 160;
+      size_t col = lc.col;  // 1-based, within what is shown
+      std::string prefix;
+      if (line.size() > kShown) {
+        const size_t from = col > kShown / 2 ? std::min(col - 1 - kShown / 2, line.size() - std::min(line.size(), kShown)) : 0;
+        line = line.substr(from, kShown);
+        col -= from;
+        if (from) prefix = "...", col += 3;
+      }
+      out += fmt::format("  {}{}\n  ", prefix, line);
+      const std::string shown = prefix + std::string(line);
       // Keep tabs so the caret lines up under the offending column.
-      for (uint32_t i = 1; i < lc.col && i - 1 < line.size(); ++i) out += line[i - 1] == '\t' ? '\t' : ' ';
+      for (size_t i = 1; i < col && i - 1 < shown.size(); ++i) out += shown[i - 1] == '\t' ? '\t' : ' ';
       out += "^\n";
     }
     for (auto& [nloc, ntext] : d->notes)

@@ -28,7 +28,8 @@ bool parse_fp(std::string_view text, T& out) {
     out = T(d);
     return ptr == text.data() + text.size();
   }
-  return ec == std::errc() && ptr == text.data() + text.size();
+  // "nan", "inf" and "infinity" are numbers to from_chars, not to a renderer.
+  return ec == std::errc() && ptr == text.data() + text.size() && std::isfinite(out);
 }
 
 }  // namespace

@@ -51,6 +51,17 @@ bool read_bytes(const std::string& path, std::string& bytes, std::string& err, s
   return true;
 }
 
+// A compressed image cannot hold more values than its bytes could possibly encode: deflate
+// (PNG, EXR's ZIP) tops out near 1032:1, a flat JPEG at a few hundred pixels per byte, RLE
+// (TGA, HDR) at 128 pixels per run. Beyond 4096 values per byte of file the header lies,
+// and decoding would allocate gigabytes for a few bytes (fuzzing found a 25-byte one).
+bool plausible_size(long long w, long long h, int c, size_t file_bytes, std::string& err) {
+  const double values = double(w) * double(h) * double(c);
+  if (values > 4096.0 * double(file_bytes) + double(1 << 20))
+    return (err = fmt::format("claims {}x{} pixels, more than its {} bytes can hold", w, h, file_bytes), false);
+  return true;
+}
+
 bool size_ok(long long w, long long h, int c, std::string& err) {
   if (w <= 0 || h <= 0 || c <= 0 || c > 4) return (err = fmt::format("has an invalid size {}x{}x{}", w, h, c), false);
   if (w > kMaxImagePixels / h)  // w * h could overflow (fuzzing found a PFM of 1e16 x 1e12)
@@ -146,7 +157,9 @@ bool decode_exr(std::string_view b, Image& out, std::string& err) {
     const Imath::Box2i dw = file.header().dataWindow();
     const long long w = (long long)dw.max.x - dw.min.x + 1, h = (long long)dw.max.y - dw.min.y + 1;
     ExrChannels ch;
-    if (!pick_exr_channels(file.header(), ch, err) || !size_ok(w, h, int(ch.names.size()), err)) return false;
+    if (!pick_exr_channels(file.header(), ch, err) || !size_ok(w, h, int(ch.names.size()), err) ||
+        !plausible_size(w, h, int(ch.names.size()), b.size(), err))
+      return false;
     out.width = int(w);
     out.height = int(h);
     out.channels = int(ch.names.size());
@@ -173,7 +186,7 @@ bool decode_stb(std::string_view b, Image& out, std::string& err) {
   int w = 0, h = 0, c = 0;
   if (!stbi_info_from_memory(data, len, &w, &h, &c))
     return (err = fmt::format("is not an image scenec reads ({})", stbi_failure_reason()), false);
-  if (!size_ok(w, h, c, err)) return false;
+  if (!size_ok(w, h, c, err) || !plausible_size(w, h, c, b.size(), err)) return false;
   out.width = w;
   out.height = h;
   out.channels = c;

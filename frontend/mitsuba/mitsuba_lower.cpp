@@ -53,8 +53,10 @@ class Lowerer {
       std::string bad;
       auto n = parse_numbers(text.empty() ? std::string_view(val) : text, &bad);
       if (!n || (want && n->size() != want)) {
-        d_.error(Group::Invalid, v.loc, p.name, fmt::format("<{} name=\"{}\"> value \"{}\" is not {} number{}", v.tag, p.name, val,
-                                                            want ? std::to_string(want) : "a list of", want == 1 ? "" : "s"));
+        d_.error(Group::Invalid, v.loc, p.name,
+                 fmt::format("<{} name=\"{}\"> value \"{}\" is not {} number{}{}", v.tag, p.name, val,
+                             want ? std::to_string(want) : "a list of", want == 1 ? "" : "s",
+                             bad.empty() ? "" : fmt::format(" (\"{}\" is not a finite single-precision number)", bad)));
         return false;
       }
       for (double x : *n) p.floats.push_back(float(x));

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstring>
 #include <cctype>
 #include <filesystem>
 #include <functional>
@@ -165,7 +166,18 @@ class Loader {
     node.tag = std::string(tag);
     node.loc = at(file, n);
     node.version = version;
-    for (auto a : n.attributes()) node.attributes.emplace_back(a.name(), substitute(file, n, a.value()));
+    for (auto a : n.attributes()) {
+      // No value of a real scene comes near this (a long spectrum list is kilobytes); past it
+      // the file is broken or hostile, and its name would be echoed by every message.
+      constexpr size_t kMaxAttribute = size_t(1) << 24;
+      if (std::strlen(a.value()) > kMaxAttribute) {
+        diags_.error(Group::Invalid, at(file, n), a.name(),
+                     fmt::format("attribute {} of <{}> is {} bytes long, more than the {} scenec reads", a.name(), tag,
+                                 std::strlen(a.value()), kMaxAttribute));
+        return;
+      }
+      node.attributes.emplace_back(a.name(), substitute(file, n, a.value()));
+    }
     for (pugi::xml_node c : n.children()) element(file, c, node, version, depth + 1);
     parent.children.push_back(std::move(node));
   }

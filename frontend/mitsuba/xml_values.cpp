@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -19,8 +20,9 @@ double number_attr(const XmlNode& n, const char* name, double def, DiagnosticEng
   std::string_view s(*v);
   while (!s.empty() && std::isspace(uint8_t(s.front()))) s.remove_prefix(1);
   while (!s.empty() && std::isspace(uint8_t(s.back()))) s.remove_suffix(1);
-  if (!parse_double(s, d)) {
-    diags.error(Group::Invalid, n.loc, name, fmt::format("<{}> attribute {}=\"{}\" is not a number", n.tag, name, *v));
+  if (!parse_double(s, d) || std::fabs(d) > double(std::numeric_limits<float>::max())) {
+    diags.error(Group::Invalid, n.loc, name,
+                fmt::format("<{}> attribute {}=\"{}\" is not a finite single-precision number", n.tag, name, *v));
     ok = false;
     return def;
   }
@@ -59,7 +61,15 @@ Mat4 rotation(const Vec3& axis, double degrees) {
 }  // namespace
 
 std::optional<std::vector<double>> parse_numbers(std::string_view text, std::string* bad) {
-  return parse_number_list(text, ",", bad);
+  auto v = parse_number_list(text, ",", bad);
+  // Mitsuba reads single precision: a value beyond it would become infinite.
+  if (v)
+    for (double d : *v)
+      if (std::fabs(d) > double(std::numeric_limits<float>::max())) {
+        if (bad) *bad = fmt::format("{}", d);
+        return std::nullopt;
+      }
+  return v;
 }
 
 std::optional<bool> parse_boolean(std::string_view text) {

@@ -6,6 +6,9 @@
 // its location) at anything else: a comment, a '+', a malformed or out-of-range number.
 #pragma once
 #include <charconv>
+#include <cmath>
+#include <limits>
+#include <type_traits>
 #include <cstdint>
 #include <vector>
 
@@ -58,6 +61,9 @@ struct fast_number_run {
       T v;
       auto [q, ec] = std::from_chars(p, end, v);
       if (ec != std::errc() || !ends_number(q, end)) return;
+      // Transforms beyond single precision: the slow path reports them.
+      if constexpr (std::is_same_v<T, double>)
+        if (std::fabs(v) > double(std::numeric_limits<float>::max())) return;
       out.push_back(v);
       p = q;
       good = q;

@@ -91,10 +91,18 @@ bool GraphicsStateStack::pop(BlockKind k, SourceLoc loc, DiagnosticEngine& diags
 }
 
 void GraphicsStateStack::report_unclosed(DiagnosticEngine& diags) const {
-  for (auto& s : stack_)
+  // The innermost few by place; beyond them one count (100,000 unclosed blocks are one mistake).
+  constexpr size_t kListed = 8;
+  const size_t n = stack_.size();
+  for (size_t i = 0; i < n && i < kListed; ++i) {
+    const auto& s = stack_[n - 1 - i];
     diags.warning(Group::Invalid, s.loc, "unclosed",
                   fmt::format("{} has no matching {} before the end of the file", block_begin_name(s.kind),
                               block_end_name(s.kind)));
+  }
+  if (n > kListed)
+    diags.warning(Group::Invalid, stack_.front().loc, "unclosed",
+                  fmt::format("and {} more blocks have no matching end, the outermost here", n - kListed));
 }
 
 }  // namespace scenec::pbrt

@@ -1,6 +1,7 @@
 #include "frontend/pbrt/pbrt_frontend.hpp"
 
 #include <cmath>
+#include <limits>
 #include <filesystem>
 #include <unordered_map>
 
@@ -345,6 +346,9 @@ void Parser::on_number(std::string_view text, uint64_t off) {
         return error(l, fmt::format("{} takes {} numbers; {} is one too many", spec.name, spec.numbers, describe_token(text)));
       double v;
       if (!parse_double(text, v)) return error(l, fmt::format("number {} is out of range", describe_token(text)));
+      // pbrt keeps transforms in single precision: beyond it a matrix entry would be infinite.
+      if (std::fabs(v) > double(std::numeric_limits<float>::max()))
+        return error(l, fmt::format("number {} overflows a float in {}", describe_token(text), spec.name));
       numbers_.push_back(v);
       positional_numbers_added();
       return;

@@ -38,7 +38,7 @@ for t in "${targets[@]}"; do
   log="$b/fuzz-$t.log"
   "$b/tests/fuzz_$t" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
     -artifact_prefix="$top/tests/fuzz/regressions/$t/" "$work" "$seeds" "$top/tests/fuzz/regressions/$t" >"$log" 2>&1 || true
-  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1)
-  found=$(ls "$top/tests/fuzz/regressions/$t" | wc -l)
+  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1 || true)
+  found=$(find "$top/tests/fuzz/regressions/$t" -type f | wc -l || true)
   echo "fuzz $t: ${runs:-?} executions in $secs s; $found kept inputs in tests/fuzz/regressions/$t (log: $log)"
 done

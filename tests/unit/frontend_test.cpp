@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "frontend/pbrt/pbrt_frontend.hpp"
 #include "tests/support/test_support.hpp"
 
 using namespace scenec;
@@ -149,6 +150,24 @@ TEST_CASE("version detection") {
   CHECK(forced->scene.dialect == Dialect::PbrtV4);
   CHECK(forced->diagnostics().find("read as pbrt-v4 as requested, but material 'matte' is pbrt-v3 syntax") !=
         std::string::npos);
+}
+
+TEST_CASE("gzip input that expands beyond the limit is a located error, for the file and for an Include") {
+  fs::path d = temp_dir("gzip-limit");
+  std::string big = "WorldBegin\n";
+  while (big.size() < (size_t(2) << 20)) big += "# padding that compresses to almost nothing ..........................\n";
+  write(d / "big.pbrt", big);
+  REQUIRE(std::system(("gzip -c " + (d / "big.pbrt").string() + " > " + (d / "big.pbrt.gz").string()).c_str()) == 0);
+  write(d / "main.pbrt", "WorldBegin\nInclude \"big.pbrt.gz\"\n");
+  for (const char* f : {"big.pbrt.gz", "main.pbrt"}) {
+    auto p = std::make_unique<Parsed>();
+    pbrt::FrontendOptions o;
+    o.max_gzip_bytes = size_t(1) << 20;  // 1 MiB; the file expands to 2
+    p->ok = pbrt::parse_file((d / f).string(), p->scene, p->sm, p->diags, o);
+    CHECK_FALSE(p->ok);
+    CHECK_MESSAGE(p->diagnostics().find("expands beyond the limit of 1048576 bytes") != std::string::npos, p->diagnostics());
+    if (std::string(f) == "main.pbrt") CHECK(p->diagnostics().find("main.pbrt:2:9") != std::string::npos);
+  }
 }
 
 TEST_CASE("100,000 nested AttributeBegin blocks do not overflow the stack") {

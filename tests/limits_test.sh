@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# Limits (issue #7): each hostile or broken input gets a located error (file:line:col) and
+# exit code 1, or converts; never a crash, a hang or a file written from it. Inputs are
+# generated here. (Include depth and cycles, gzip expansion and 100,000 nested blocks in
+# the parser are also unit tests: tests/unit/frontend_test.cpp.)
+# Usage: tests/limits_test.sh SCENEC
+set -u
+scenec=$(realpath "$1")
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+cd "$tmp" || exit 1
+pass=0
+fail=0
+# expect NAME EXIT TEXT FILE [ARGS]: converting FILE (to pbrt-v4 unless ARGS say) exits
+# EXIT within 60 s and prints TEXT; a failed conversion leaves no output.
+expect() {
+  local name=$1 want=$2 text=$3 f=$4
+  shift 4
+  [ $# -eq 0 ] && set -- --to pbrt-v4
+  rm -rf out
+  timeout 60 "$scenec" "$f" "$@" -o out/scene.out >log 2>&1
+  local got=$?
+  if [ "$got" -ne "$want" ]; then fail=$((fail + 1)); echo "FAIL $name: exit $got, expected $want"; head -5 log | cut -c1-300; return; fi
+  if ! grep -qF -- "$text" log; then fail=$((fail + 1)); echo "FAIL $name: no '$text' in:"; head -5 log | cut -c1-300; return; fi
+  if [ "$want" -ne 0 ] && [ -e out ]; then fail=$((fail + 1)); echo "FAIL $name: a failed run left $(ls -R out)"; return; fi
+  pass=$((pass + 1))
+}
+
+# Mesh arrays that do not match their type or each other.
+printf 'WorldBegin\nShape "trianglemesh" "integer indices" [0 1 2] "point P" [0 0 0 1 0 0 0 1]\n' >p.pbrt
+expect p-not-triples 1 "p.pbrt:2:48: error: point3 parameter 'P' has 8 values, not a multiple of 3" p.pbrt
+printf 'WorldBegin\nShape "trianglemesh" "integer indices" [0 1 5] "point P" [0 0 0 1 0 0 0 1 0]\n' >idx.pbrt
+for t in pbrt-v4 mitsuba-3 lux; do
+  expect "indices-out-of-range-$t" 1 'idx.pbrt:2:22: error: "indices" value 5 (number 2) is out of range: the mesh has 3 vertices' idx.pbrt --to $t
+done
+printf 'WorldBegin\nShape "trianglemesh" "integer indices" [0 1 2 0] "point P" [0 0 0 1 0 0 0 1 0]\n' >faces.pbrt
+expect indices-not-faces 1 'faces.pbrt:2:22: error: "indices" has 4 values, not whole faces of 3' faces.pbrt
+printf 'WorldBegin\nShape "trianglemesh" "integer indices" [0 1 2] "point P" [0 0 0 1 0 0 0 1 0] "point2 uv" [0 0 1 1]\n' >uv.pbrt
+expect uv-per-vertex 1 'uv.pbrt:2:78: error: "uv" has 4 values for 3 vertices (want 6)' uv.pbrt
+printf 'WorldBegin\nShape "trianglemesh" "integer indices" [0 1 2] "point P" [0 0 0 1 0 0 0 1 0] "normal N" [0 0 1]\n' >n.pbrt
+expect normals-per-vertex 1 'n.pbrt:2:78: error: "N" has 3 values for 3 vertices (want 9)' n.pbrt
+printf 'WorldBegin\nShape "bilinearmesh" "point3 P" [0 0 0 1 0 0 0 1 0 1 1 0] "integer indices" [0 1 2 4]\n' >blp.pbrt
+expect bilinear-out-of-range 1 'is out of range: the mesh has 4 vertices' blp.pbrt
+
+# Numbers: integers out of range, floats beyond single precision, NaN and infinity.
+printf 'Film "image" "integer xresolution" [ 3000000000 ]\nWorldBegin\n' >int.pbrt
+expect integer-range 1 "int.pbrt:1:38: error: integer parameter 'xresolution' given the non-integer value 3000000000" int.pbrt
+printf 'WorldBegin\nShape "sphere" "float radius" [ 1e39 ]\n' >f.pbrt
+expect float-overflow 1 "f.pbrt:2:33: error: number 1e39 overflows a float in parameter 'radius'" f.pbrt
+printf 'WorldBegin\nShape "sphere" "float radius" [ nan ]\n' >nan.pbrt
+expect pbrt-nan 1 "nan.pbrt:2:33: error:" nan.pbrt
+printf 'Translate 0 1e39 0\nWorldBegin\n' >tr.pbrt
+expect transform-overflow 1 "tr.pbrt:1:" tr.pbrt
+for v in nan inf -inf 1e39; do
+  printf '<scene version="3.0.0">\n<shape type="sphere"><float name="radius" value="%s"/></shape></scene>\n' "$v" >"m$v.xml"
+  expect "mitsuba-$v" 1 "m$v.xml:2:22: error: <float name=\"radius\"> value \"$v\" is not 1 number" "m$v.xml"
+done
+printf '<scene version="3.0.0">\n<shape type="sphere"><transform name="to_world"><translate x="1e39"/></transform></shape></scene>\n' >mt.xml
+expect mitsuba-attribute-range 1 'mt.xml:2:49: error: <translate> attribute x="1e39" is not a finite single-precision number' mt.xml
+
+# Nesting: 100,000 nested attribute blocks convert to every target (no recursion in the
+# parser or the passes); left open, they are one warning with a count, not 100,000.
+awk 'BEGIN { print "WorldBegin"; for (i = 0; i < 100000; ++i) print "AttributeBegin"; print "Shape \"sphere\""; for (i = 0; i < 100000; ++i) print "AttributeEnd" }' >deep.pbrt
+for t in pbrt-v3 pbrt-v4 mitsuba-3 lux; do expect "deep-attributes-$t" 0 "" deep.pbrt --to $t; done
+head -n 100002 deep.pbrt >open.pbrt
+expect unclosed-blocks 0 "and 99992 more blocks have no matching end, the outermost here" open.pbrt
+[ "$(grep -c 'warning' log)" -le 12 ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL unclosed blocks: $(grep -c warning log) warnings"; }
+# XML deeper than 1000 elements: an error at the element, not a stack overflow.
+awk 'BEGIN { printf "<scene version=\"3.0.0\">"; for (i = 0; i < 100000; ++i) printf "<shape type=\"shapegroup\">"; for (i = 0; i < 100000; ++i) printf "</shape>"; print "</scene>" }' >deep.xml
+expect xml-depth 1 "error: XML nesting deeper than 1000 elements" deep.xml
+# An attribute of 30 MB (a file name): refused at its element, and no message echoes it.
+awk 'BEGIN { printf "<scene version=\"3.0.0\"><shape type=\"ply\"><string name=\"filename\" value=\""; for (i = 0; i < 300000; ++i) printf "aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa"; print "\"/></shape></scene>" }' >attr.xml
+expect xml-long-attribute 1 "attr.xml:1:42: error: attribute value of <string> is 30000000 bytes long" attr.xml
+[ "$(wc -c <log)" -lt 4000 ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL xml-long-attribute: $(wc -c <log) bytes of diagnostics"; }
+
+# Files a scene refers to that are not files: a located error or warning, not a hang.
+mkfifo fifo
+printf 'WorldBegin\nInclude "fifo"\n' >fifo.pbrt
+expect include-fifo 1 'fifo.pbrt:2:9: error:' fifo.pbrt
+printf '<scene version="3.0.0">\n<include filename="fifo"/></scene>\n' >fifo.xml
+expect xml-include-fifo 1 'not a regular file' fifo.xml
+printf 'WorldBegin\nShape "plymesh" "string filename" "/dev/zero"\n' >zero.pbrt
+expect plymesh-device 0 'zero.pbrt:2:' zero.pbrt --to mitsuba-3
+
+echo "limits: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]
