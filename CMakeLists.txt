@@ -61,6 +61,7 @@ add_library(scenec_ir STATIC
   ir/ir_printer.cpp
   ir/source_manager.cpp
   ir/image.cpp
+  ir/read_policy.cpp
 )
 target_include_directories(scenec_ir PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(scenec_ir PUBLIC Eigen3::Eigen fmt::fmt ZLIB::ZLIB)

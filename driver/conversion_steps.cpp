@@ -41,6 +41,8 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
   const bool per_window = stage != PassStage::Merged;
   if (stage == PassStage::Merged && !merges_windows(o, source)) return;
   const Dialect input_dialect = source;
+  // Nothing outside the input's folder tree is read unless --allow-outside (issue #7).
+  const ReadPolicy reads = read_policy(o, input);
   // How the source renderer reads its environment maps, before any pass renames them.
   if (o.to && !o.emit_ir && per_window) pm.add("mark-environment-maps", mark_environment_maps);
   // Inline meshes a renderer would reject (indices out of range...): errors, before anything.
@@ -52,8 +54,9 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
                       "--mesh-format=inline: a Mitsuba scene's meshes are written as PLY files (inlining them is not done yet)");
     });
   } else if (o.mesh_format == "inline" && per_window) {
-    pm.add("inline-ply-meshes", [dir = input.parent_path()](PassContext& c) {
-      inline_ply_meshes(c, dir, [](const std::string& path, MeshAsset& m, std::string& err) {
+    pm.add("inline-ply-meshes", [dir = input.parent_path(), reads](PassContext& c) {
+      inline_ply_meshes(c, dir, [reads](const std::string& path, MeshAsset& m, std::string& err) {
+        if (!reads.allows(path)) return (err = reads.refusal(path), false);
         PlyMesh mesh;
         if (!read_ply(path, mesh, err)) return false;
         m.P = std::move(mesh.P);
@@ -121,9 +124,10 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
     if (o.to) {
       pm.add("mitsuba-to-pbrt", mitsuba_to_pbrt);
       const std::string folder = (o.output.empty() ? std::string("scene") : out_path.stem().string()) + "-meshes";
-      pm.add("plan-mitsuba-meshes", [&sm, folder](PassContext& c) {
-        plan_mitsuba_meshes(c, sm, folder, [](const std::string& type, const std::string& path, int index, MeshAsset& m,
-                                               std::string& err) {
+      pm.add("plan-mitsuba-meshes", [&sm, folder, reads](PassContext& c) {
+        plan_mitsuba_meshes(c, sm, folder, [reads](const std::string& type, const std::string& path, int index, MeshAsset& m,
+                                                    std::string& err) {
+          if (!reads.allows(path)) return (err = reads.refusal(path), false);
           PlyMesh mesh;
           if (!(type == "obj" ? read_obj(path, mesh, err) : read_serialized(path, index, mesh, err))) return false;
           m.P = std::move(mesh.P);
@@ -176,6 +180,7 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
     ao.sources = &sm;
     ao.per_file_folders = mitsuba_in;
     ao.image_info = read_image_info;
+    ao.reads = reads;
     pm.add("plan-assets", [planner = std::make_shared<AssetPlanner>(std::move(ao))](PassContext& c) { planner->run(c); });
   }
   if (writing && o.includes == "keep")
@@ -217,6 +222,10 @@ Dialect target_dialect(const Options& o, Dialect source) {
     case Format::Mitsuba3: return Dialect::Mitsuba3;
     default: return Dialect::PbrtV4;
   }
+}
+
+ReadPolicy read_policy(const Options& o, const fs::path& input) {
+  return o.allow_outside ? ReadPolicy::anywhere() : ReadPolicy::inside(folder_of(fs::absolute(input)));
 }
 
 bool merges_windows(const Options& o, Dialect source) {

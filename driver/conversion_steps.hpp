@@ -10,6 +10,7 @@
 #include "backend/mitsuba/mitsuba_writer.hpp"
 #include "backend/pbrt/pbrt_writer.hpp"
 #include "driver/options.hpp"
+#include "ir/read_policy.hpp"
 #include "ir/scene.hpp"
 #include "ir/source_manager.hpp"
 #include "passes/pass_manager.hpp"
@@ -50,6 +51,9 @@ MitsubaWriteOptions mitsuba_write_options(const Options& o, Dialect source_diale
 // whose XML is one tree, and to LuxRender, whose volume integrator depends on the whole
 // scene) rather than printed one by one (pbrt to pbrt).
 bool merges_windows(const Options& o, Dialect source);
+
+// Where the conversion may read: the input's folder tree, or anywhere with --allow-outside.
+ReadPolicy read_policy(const Options& o, const std::filesystem::path& input);
 
 // --to mitsuba, mitsuba-0.6 or mitsuba-3 ("mitsuba" writes Mitsuba 3).
 bool is_mitsuba_target(const Options& o);

@@ -104,6 +104,9 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
       ->check(CLI::IsMember({"flatten", "keep", "split"}));
   app.add_option("--ply-min-triangles", o.ply_min_triangles,
                  "with --mesh-format=ply: meshes with fewer triangles stay inline (default 64)");
+  app.add_flag("--allow-outside", o.allow_outside,
+               "read files the scene refers to outside the input's folder tree (by default they are not read: "
+               "an Include there is an error, an image or mesh there is referenced but not converted or copied)");
   app.add_option("--digits", o.digits,
                  "significant digits of every number written (1-9; default: the shortest text that reads back "
                  "as the same float, the faithful end; fewer give a smaller file that reads back rounded)")

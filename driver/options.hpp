@@ -37,7 +37,8 @@ struct Options {
   bool force = false;              // assets may be written into the input's folder
   std::string includes = "flatten";  // flatten | keep | split (LuxRender .lxs + .lxm + .lxo)
   size_t ply_min_triangles = 64;
-  int digits = 0;  // --digits: significant digits of printed numbers (0: shortest exact)
+  int digits = 0;
+  bool allow_outside = false;  // --allow-outside: read files outside the input's folder tree  // --digits: significant digits of printed numbers (0: shortest exact)
   // pbrt to pbrt into a file: the world is converted in windows of this many entities
   // (streaming; memory bounded by a window). 0 reads the whole scene first.
   size_t stream_window = 4096;

@@ -98,6 +98,7 @@ std::optional<int> Run::go() {
   if (src_ == Format::PbrtV3) fo.force_dialect = Dialect::PbrtV3;
   if (src_ == Format::PbrtV4) fo.force_dialect = Dialect::PbrtV4;
   if (src_ == Format::Lux) fo.force_dialect = Dialect::Lux;
+  fo.reads = read_policy(o_, input_);
   if (stream_) {
     fo.windows = &streamed;
     fo.window_entities = o_.stream_window;
@@ -106,6 +107,7 @@ std::optional<int> Run::go() {
   if (mitsuba_in) {
     mitsuba::XmlOptions xo;
     xo.defines = o_.defines;
+    xo.reads = fo.reads;
     auto xml = timer_.time("parse", [&] { return mitsuba::load_xml_scene(o_.input, *sm_, diags_, xo); });
     ok = xml && timer_.time("lower", [&] { return mitsuba::lower_scene(*xml, *scene_, diags_, sm_.get()); });
   } else {

@@ -156,6 +156,11 @@ void AssetPlanner::run(PassContext& ctx) {
         if (o_.mode != AssetMode::Reference && !o_.to_stdout && !o_.lint && !same_folder && fs::path(written).is_relative())
           decided = q.strings[0] = from.lexically_relative(out_dir).generic_string();
       };
+      if (!o_.reads.allows(from)) {
+        d.warning(Group::Io, q.loc, written, o_.reads.refusal(written) + "; referenced as it is");
+        rebase();
+        continue;
+      }
       if (!fs::is_regular_file(from, ec)) {
         d.warning(Group::Io, q.loc, written, fmt::format("\"{}\" is not a file here: referenced as it is", written));
         rebase();

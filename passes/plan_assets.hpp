@@ -22,6 +22,7 @@
 #include <memory>
 #include <string>
 
+#include "ir/read_policy.hpp"
 #include "ir/source_manager.hpp"
 #include "passes/pass_manager.hpp"
 
@@ -41,6 +42,8 @@ struct AssetPlanOptions {
   bool per_file_folders = false;
   // Reads an image file's header (frontend/image): the plan needs formats and sizes only.
   std::function<bool(const std::string& path, ImageInfo&, std::string& err)> image_info;
+  // Files outside it are referenced (rebased) but neither read, copied nor converted.
+  ReadPolicy reads;
 };
 
 // Whether the target renderer reads an image file of this format (README "Assets"; from

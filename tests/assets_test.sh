@@ -171,7 +171,10 @@ check same-folder-forced 0 "$scenec" "$tmp/v4/scene.pbrt" --to pbrt-v3 -o "$tmp/
 [ -f "$tmp/v4/textures/sky-latlong.exr" ] && grep -q '"textures/sky-latlong.exr"' "$tmp/v4/scene-v3.pbrt" && ok ||
   bad "--force did not write into the input's folder"
 rm -f "$tmp/v4/scene-v3.pbrt" "$tmp/v4/textures/"*-latlong.exr "$tmp/v4/textures/photo.png" "$tmp/v4/textures/tile.png" "$tmp/v4/textures/glow.exr"
-check copy 0 "$scenec" "$tmp/v4/scene.pbrt" --to mitsuba-3 -o "$tmp/copy/scene.xml" --assets=copy
+check copy-outside 0 "$scenec" "$tmp/v4/scene.pbrt" --to mitsuba-3 -o "$tmp/copy0/scene.xml" --assets=copy
+[ ! -e "$tmp/copy0/assets/outside.png" ] && grep -q "is outside the input's folder" "$tmp/log" && ok ||
+  bad "--assets=copy read a file outside the input's folder"
+check copy 0 "$scenec" "$tmp/v4/scene.pbrt" --to mitsuba-3 -o "$tmp/copy/scene.xml" --assets=copy --allow-outside
 [ -f "$tmp/copy/textures/photo.jpg" ] && [ -f "$tmp/copy/assets/outside.png" ] && [ -f "$tmp/copy/textures/pattern.png" ] &&
   ok || bad "--assets=copy: not every file next to the output"
 refs_resolve "$tmp/copy/scene.xml" && ! grep -q '\.\./' "$tmp/copy/scene.xml" && ok || bad "--assets=copy left a reference outside"

@@ -77,7 +77,12 @@ mkdir -p "$tmp/ain/textures" "$tmp/aout"
 printf 'PNG' >"$tmp/ain/textures/red.png"
 printf 'PNG2' >"$tmp/shared.png"
 printf 'WorldBegin\nTexture "t" "spectrum" "imagemap" "string filename" "textures/red.png"\nTexture "u" "spectrum" "imagemap" "string filename" "../shared.png"\nTexture "w" "spectrum" "imagemap" "string filename" "missing.png"\nMaterial "matte" "texture Kd" "t"\nShape "sphere"\n' >"$tmp/ain/s.pbrt"
-check assets-copy 0 "$scenec" "$tmp/ain/s.pbrt" --to pbrt-v4 -o "$tmp/aout/s.pbrt" --assets=copy
+# A file outside the input's folder is not read by default (issue #7): referenced, reported.
+check assets-outside 0 "$scenec" "$tmp/ain/s.pbrt" --to pbrt-v4 -o "$tmp/aout0/s.pbrt" --assets=copy
+contains assets-outside-says '"../shared.png" is outside the input'"'"'s folder'
+[ ! -e "$tmp/aout0/assets/shared.png" ] && grep -q '"../shared.png"' "$tmp/aout0/s.pbrt" && pass=$((pass + 1)) ||
+  { fail=$((fail + 1)); echo "FAIL: a file outside the input's folder was copied"; }
+check assets-copy 0 "$scenec" "$tmp/ain/s.pbrt" --to pbrt-v4 -o "$tmp/aout/s.pbrt" --assets=copy --allow-outside
 cmp -s "$tmp/ain/textures/red.png" "$tmp/aout/textures/red.png" && cmp -s "$tmp/shared.png" "$tmp/aout/assets/shared.png" &&
   grep -q '"assets/shared.png"' "$tmp/aout/s.pbrt" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: --assets=copy did not copy or rewrite"; }
 contains assets-missing '"missing.png" is not a file here'
@@ -147,7 +152,9 @@ check obj-to-ply 0 "$scenec" "$tmp/obj/s.xml" --to pbrt-v4 -o "$tmp/objout/s.pbr
 mkdir -p "$tmp/pathtest/common/meshes" "$tmp/pathtest/scenes/deep" "$tmp/pathout"
 cp "$tmp/obj/meshes/t.obj" "$tmp/pathtest/common/meshes/t.obj"
 printf '<scene version="3.0.0">\n<path value="../../common"/>\n<shape type="obj"><string name="filename" value="meshes/t.obj"/></shape>\n</scene>\n' >"$tmp/pathtest/scenes/deep/s.xml"
-check mitsuba-path 0 "$scenec" "$tmp/pathtest/scenes/deep/s.xml" --to pbrt-v4 -o "$tmp/pathout/s.pbrt"
+check mitsuba-path-outside 1 "$scenec" "$tmp/pathtest/scenes/deep/s.xml" --to pbrt-v4 -o "$tmp/pathout/s.pbrt"
+contains mitsuba-path-outside-says "not read (--allow-outside reads it)"
+check mitsuba-path 0 "$scenec" "$tmp/pathtest/scenes/deep/s.xml" --to pbrt-v4 -o "$tmp/pathout/s.pbrt" --allow-outside
 [ -s "$tmp/pathout/s-meshes/mesh_00000.ply" ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: <path> did not find the mesh"; }
 printf '<scene version="3.0.0">\n<shape type="obj"><string name="filename" value="none.obj"/></shape>\n</scene>\n' >"$tmp/obj/m.xml"
 check obj-missing 1 "$scenec" "$tmp/obj/m.xml" --to pbrt-v4 -o "$tmp/objout/m.pbrt"

@@ -82,5 +82,44 @@ expect xml-include-fifo 1 'not a regular file' fifo.xml
 printf 'WorldBegin\nShape "plymesh" "string filename" "/dev/zero"\n' >zero.pbrt
 expect plymesh-device 0 'zero.pbrt:2:' zero.pbrt --to mitsuba-3
 
+# Paths: nothing outside the input's folder tree is read unless --allow-outside; a symlink
+# inside the tree that points out of it is outside; what is written stays in the output's
+# folder (an outside file copied goes to assets/).
+mkdir -p tree/sub elsewhere
+printf 'Shape "sphere"\n' >elsewhere/secret.pbrt
+printf 'WorldBegin\nInclude "../elsewhere/secret.pbrt"\n' >tree/up.pbrt
+expect include-outside 1 'up.pbrt:2:9: error: "../elsewhere/secret.pbrt" is outside the input'"'"'s folder' tree/up.pbrt
+expect include-outside-allowed 0 "" tree/up.pbrt --to pbrt-v4 --allow-outside
+ln -s ../../elsewhere tree/sub/link
+printf 'WorldBegin\nInclude "sub/link/secret.pbrt"\n' >tree/linked.pbrt
+expect include-symlink-out 1 'is outside the input'"'"'s folder' tree/linked.pbrt
+printf 'WorldBegin\nInclude "/etc/hostname"\n' >tree/abs.pbrt
+expect include-absolute 1 'abs.pbrt:2:9: error: "/etc/hostname" is outside' tree/abs.pbrt
+printf '<scene version="3.0.0"><include filename="../elsewhere/x.xml"/></scene>\n' >tree/up.xml
+expect xml-include-outside 1 'is outside the input'"'"'s folder' tree/up.xml
+printf 'P6\n1 1\n255\nabc' >elsewhere/t.ppm
+printf 'WorldBegin\nTexture "t" "spectrum" "imagemap" "string filename" "%s"\nMaterial "matte" "texture Kd" "t"\nShape "sphere"\n' "$tmp/elsewhere/t.ppm" >tree/tex.pbrt
+expect image-outside 0 'is outside the input'"'"'s folder' tree/tex.pbrt --to pbrt-v4 --assets=copy
+expect image-outside-copied 0 "" tree/tex.pbrt --to pbrt-v4 --assets=copy --allow-outside
+[ -f out/assets/t.ppm ] && grep -q '"assets/t.ppm"' out/scene.out && pass=$((pass + 1)) ||
+  { fail=$((fail + 1)); echo "FAIL: an outside file copied with --allow-outside is not in out/assets/"; ls -R out; }
+
+# Deterministic output: the same bytes with any thread count, whole or streamed, to every
+# target (big meshes are printed by several threads; windows by a worker thread).
+awk 'BEGIN { print "LookAt 0 0 5 0 0 0 0 1 0\nCamera \"perspective\"\nWorldBegin"
+  for (m = 0; m < 12; ++m) { printf "AttributeBegin\nMaterial \"matte\" \"rgb Kd\" [0.%d 0.5 0.5]\nShape \"trianglemesh\" \"point P\" [", m
+    for (i = 0; i < 3000; ++i) printf " %.7g %.7g %.7g", i * 0.001, sin(i + m), m * 0.1
+    printf " ] \"integer indices\" ["; for (i = 0; i + 2 < 3000; i += 3) printf " %d %d %d", i, i + 1, i + 2; print " ]\nAttributeEnd" } }' >threads.pbrt
+for t in pbrt-v4 pbrt-v3 mitsuba-3 lux; do
+  same=1
+  for args in "-j 1" "-j 2" "-j 7" "-j 2 --stream-window 1" "-j 1 --stream-window 0"; do
+    rm -rf "det/$args"
+    # shellcheck disable=SC2086
+    "$scenec" threads.pbrt --to $t -o "det/$args/scene.out" -q $args || same=0
+    [ "$args" = "-j 1" ] || diff -r "det/-j 1" "det/$args" >/dev/null || { same=0; echo "FAIL determinism $t: $args differs from -j 1"; }
+  done
+  [ "$same" = 1 ] && pass=$((pass + 1)) || fail=$((fail + 1))
+done
+
 echo "limits: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -199,6 +199,10 @@ class Loader {
       fs::path main = fs::path(sm_.entry(0).path).parent_path() / p;
       p = fs::exists(here, ec) || !fs::exists(main, ec) ? here : main;
     }
+    if (!o_.reads.allows(p)) {
+      diags_.error(Group::Io, l, name, o_.reads.refusal(name));
+      return;
+    }
     std::string canon = fs::weakly_canonical(p, ec).string();
     if (std::find(stack_.begin(), stack_.end(), canon) != stack_.end())
       diags_.fatal(Group::Io, l, fmt::format("<include> cycle: \"{}\" includes itself", name));

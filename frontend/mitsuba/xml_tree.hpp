@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "ir/diagnostics.hpp"
+#include "ir/read_policy.hpp"
 #include "ir/source_manager.hpp"
 
 namespace scenec::mitsuba {
@@ -41,6 +42,7 @@ struct XmlScene {
 struct XmlOptions {
   std::map<std::string, std::string> defines;  // -D name=value, which beat <default>
   int max_include_depth = 32;
+  ReadPolicy reads;  // where <include> may read (the driver: the input's folder tree)
 };
 
 // nullptr when an error made the scene unusable (reported in `diags`).

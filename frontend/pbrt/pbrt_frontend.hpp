@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ir/diagnostics.hpp"
+#include "ir/read_policy.hpp"
 #include "ir/scene.hpp"
 #include "ir/source_manager.hpp"
 
@@ -45,6 +46,7 @@ struct FrontendOptions {
   WindowSink* windows = nullptr;      // streaming; nullptr: the whole scene at once
   size_t window_entities = 4096;      // a window ends after this many world entities...
   size_t window_values = size_t(1) << 20;  // ...or this many shape parameter values
+  ReadPolicy reads;  // where Include and Import may read (the driver: the input's folder tree)
 };
 
 // Parses `path` (and what it includes) into `scene`. Errors and warnings go to `diags`;

@@ -602,6 +602,10 @@ void Parser::include(const std::string& name, SourceLoc l, bool is_import) {
   fs::path p(name);
   // pbrt resolves relative names against the main file's folder, also in nested includes.
   if (p.is_relative()) p = fs::path(search_dir_) / p;
+  if (!opts_.reads.allows(p)) {
+    diags_.error(Group::Io, l, name, opts_.reads.refusal(name));
+    return;
+  }
   std::error_code ec;
   std::string canon = fs::weakly_canonical(p, ec).string();
   for (auto& open : include_stack_)

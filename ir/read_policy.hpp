@@ -1,0 +1,22 @@
+// Where scenec may read (issue #7): by default only inside the input scene's folder tree,
+// so that a scene cannot make a conversion read /etc/passwd or a neighbour's files
+// (`--allow-outside` lifts it). Paths are compared after resolving symlinks and `..`: a link
+// inside the tree that points out of it is outside.
+#pragma once
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace scenec {
+
+struct ReadPolicy {
+  std::optional<std::filesystem::path> root;  // canonical; nullopt: anywhere
+
+  static ReadPolicy anywhere() { return {}; }
+  static ReadPolicy inside(const std::filesystem::path& folder);
+  bool allows(const std::filesystem::path& file) const;
+  // The message for a refused file, with the way out.
+  std::string refusal(const std::string& name) const;
+};
+
+}  // namespace scenec
