@@ -104,6 +104,25 @@ expect image-outside-copied 0 "" tree/tex.pbrt --to pbrt-v4 --assets=copy --allo
 [ -f out/assets/t.ppm ] && grep -q '"assets/t.ppm"' out/scene.out && pass=$((pass + 1)) ||
   { fail=$((fail + 1)); echo "FAIL: an outside file copied with --allow-outside is not in out/assets/"; ls -R out; }
 
+# An input is never overwritten: not the scene, not an included file, not through a
+# symlink or a path with ".."; whole, streamed or to another format.
+mkdir -p ow/sub
+printf 'WorldBegin\nInclude "inc.pbrt"\n' >ow/a.pbrt
+printf 'Shape "sphere"\n' >ow/inc.pbrt
+ln -s a.pbrt ow/link.pbrt
+cp ow/a.pbrt a.orig
+cp ow/inc.pbrt inc.orig
+for o in ow/a.pbrt ow/sub/../a.pbrt ow/link.pbrt ow/inc.pbrt "$tmp/ow/./inc.pbrt"; do
+  for args in "--to pbrt-v4" "--to pbrt-v4 --stream-window 1" "--to mitsuba-3" "--to lux"; do
+    # shellcheck disable=SC2086
+    timeout 60 "$scenec" ow/a.pbrt $args -o "$o" -q >log 2>&1
+    if [ $? -eq 3 ] && grep -q "is an input of this conversion" log; then pass=$((pass + 1)); else
+      fail=$((fail + 1)); echo "FAIL overwrite: -o $o $args was not refused"; cat log; fi
+  done
+done
+cmp -s ow/a.pbrt a.orig && cmp -s ow/inc.pbrt inc.orig && [ -L ow/link.pbrt ] && pass=$((pass + 1)) ||
+  { fail=$((fail + 1)); echo "FAIL overwrite: an input changed"; }
+
 # Deterministic output: the same bytes with any thread count, whole or streamed, to every
 # target (big meshes are printed by several threads; windows by a worker thread).
 awk 'BEGIN { print "LookAt 0 0 5 0 0 0 0 1 0\nCamera \"perspective\"\nWorldBegin"
