@@ -7,12 +7,20 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Release is -O2 without debug info: debug info cost a quarter of the compile time, and the
+# test command builds everything twice on CI's two cores (RelWithDebInfo still gives it).
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+  set(CMAKE_BUILD_TYPE Release)
 endif()
 
 option(SCENEC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(SCENEC_SANITIZE)
+  # Unoptimized, with line tables for the reports: ASan + UBSan at -O2 compiled 3.5x slower
+  # (pbrt_to_mitsuba.cpp 80 s against 22 s), more than the slower tests give back
+  # (measured: build 8.7 min + tests 2.2 min at -O2, 3.1 + 3.1 at -O0).
+  set(CMAKE_CXX_FLAGS_RELEASE "-O0 -g1 -DNDEBUG")
+  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O0 -g1 -DNDEBUG")
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
   add_compile_definitions(SCENEC_FREE_AT_EXIT)

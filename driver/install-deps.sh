@@ -17,5 +17,5 @@ if [ -n "$missing" ]; then
 fi
 [ -n "${SCENEC_DEPS_ONLY:-}" ] && exit 0  # tests/fuzz/run.sh builds with clang itself
 build="${SCENEC_BUILD_DIR:-$top/build}"
-cmake -S "$top" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo ${SCENEC_CMAKE_ARGS:-} >/dev/null
+cmake -S "$top" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release ${SCENEC_CMAKE_ARGS:-} >/dev/null
 cmake --build "$build" -j "$(nproc)"
