@@ -5,7 +5,8 @@
 # and material class; material classes that differ and items on one side only are counted
 # apart). Bitterli's Mitsuba scenes are also diffed against his own pbrt files. The trades
 # scenec offers (issue #6): mesh format, number of digits, and per conversion whether
-# --materials=exact (exact-only material mapping) would have converted it.
+# --materials=exact (exact-only material mapping) would have converted it. Corpus scenes
+# share files across folders (../geometry/...): they are converted with --allow-outside.
 # Writes bench/results/speed-vs-error.{csv,md,svg}; asserts nothing.
 #   bash bench/speed_vs_error.sh [MAX_SCENES]
 set -u
@@ -63,13 +64,13 @@ while IFS= read -r f; do
     case $t in mitsuba*) ext=xml ;; lux) ext=lxs ;; esac
     o="$tmp/$n-$t/scene.$ext"
     s=$(date +%s%N)
-    timeout 120 "$scenec" "$f" --to "$t" -o "$o" -q >/dev/null 2>&1
+    timeout 120 "$scenec" "$f" --to "$t" -o "$o" -q --allow-outside >/dev/null 2>&1
     e=$(date +%s%N)
     [ -f "$o" ] || continue
     timeout 120 "$scenec" diff "$f" "$o" --json >"$tmp/d.json" 2>/dev/null
     rc=$?
     # The other end of the material trade: would exact-only mapping have converted it?
-    timeout 120 "$scenec" "$f" --to "$t" --lint --materials=exact -q >/dev/null 2>&1 && exact=1 || exact=0
+    timeout 120 "$scenec" "$f" --to "$t" --lint --materials=exact -q --allow-outside >/dev/null 2>&1 && exact=1 || exact=0
     rel=${f#"$top/"}
     echo "\"$rel\",$from,$t,$(awk -v a="$s" -v b="$e" 'BEGIN{printf "%.4f", (b - a) / 1e9}'),$(stat -c %s "$f"),$(figures "$tmp/d.json"),$rc,$exact" >>"$csv"
     rm -rf "$tmp/$n-$t"
@@ -84,7 +85,7 @@ if [ -d "$b" ]; then
   for m in "$b"/mitsuba/*.xml; do
     p="$b/pbrt/$(basename "$m" .xml).pbrt"
     [ -f "$p" ] || continue
-    "$scenec" "$m" --to pbrt-v4 -o "$tmp/pair/ours.pbrt" -q >/dev/null 2>&1 || continue
+    "$scenec" "$m" --to pbrt-v4 -o "$tmp/pair/ours.pbrt" -q --allow-outside >/dev/null 2>&1 || continue
     "$scenec" diff "$tmp/pair/ours.pbrt" "$p" --json >"$tmp/d.json" 2>/dev/null
     echo "$(basename "$m" .xml),$(figures "$tmp/d.json")" >>"$pairs"
   done

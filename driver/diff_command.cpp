@@ -52,6 +52,7 @@ bool load(const std::string& path, const std::optional<Format>& from, const std:
   }
   if (ok) {
     Options o;
+    o.allow_outside = true;  // a comparison reads what both scenes refer to, wherever it is
     o.input = path;
     o.to = Format::PbrtV4;
     o.lint = true;

@@ -220,7 +220,7 @@ if [ -d "$corpus" ]; then
       ext=pbrt
       case $t in mitsuba*) ext=xml ;; lux) ext=lxs ;; esac
       out="$tmp/corpus/$scenes-$t/scene.$ext"
-      "$scenec" "$f" --to "$t" -o "$out" -q >/dev/null 2>&1
+      "$scenec" "$f" --to "$t" -o "$out" -q --allow-outside >/dev/null 2>&1  # corpus scenes share ../ folders
       [ -f "$out" ] || continue
       n=$((n + 1))
       # Files the source itself lacks stay missing (the conversion said so); every other

@@ -4,7 +4,8 @@
 # converted to both versions whole and with windows of one entity (the hardest case:
 # every definition is carried across windows); the exit code, the diagnostics and the
 # output must agree: byte for byte, or (where media defined in the world move to the start
-# of their window) as the same canonical IR. Then the special cases.
+# of their window) as the same canonical IR. Then the special cases. Corpus scenes share
+# files across folders (../geometry/...): read with --allow-outside.
 set -u
 scenec=$(realpath "$1")
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -22,10 +23,10 @@ compare() {  # compare SCENE TARGET [extra args]: whole vs windows of 1
   shift 2
   rm -rf "$tmp/W" "$tmp/S"
   mkdir -p "$tmp/W" "$tmp/S"
-  (cd "$(dirname "$f")" && "$scenec" "$f" --to "$to" -o "$tmp/W/out.pbrt" --stream-window 0 "$@" 2>&1 |
+  (cd "$(dirname "$f")" && "$scenec" "$f" --to "$to" -o "$tmp/W/out.pbrt" --stream-window 0 --allow-outside "$@" 2>&1 |
     sed "s|$tmp/[WS]/||g" >"$tmp/w.out"; exit "${PIPESTATUS[0]}")
   local we=$?
-  (cd "$(dirname "$f")" && "$scenec" "$f" --to "$to" -o "$tmp/S/out.pbrt" --stream-window 1 "$@" 2>&1 |
+  (cd "$(dirname "$f")" && "$scenec" "$f" --to "$to" -o "$tmp/S/out.pbrt" --stream-window 1 --allow-outside "$@" 2>&1 |
     sed "s|$tmp/[WS]/||g" >"$tmp/s.out"; exit "${PIPESTATUS[0]}")
   local se=$?
   if [ "$we" -ne "$se" ]; then bad "$f -> $to: exit $se streamed, $we whole"; cat "$tmp/s.out"; return; fi
@@ -53,8 +54,8 @@ compare() {  # compare SCENE TARGET [extra args]: whole vs windows of 1
 
 lint_compare() {  # lint_compare SCENE: the same diagnostics and exit code with and without windows
   local f=$1
-  (cd "$(dirname "$f")" && "$scenec" --lint "$f" --to pbrt-v4 --stream-window 0 >"$tmp/lw.out" 2>&1; echo "exit $?" >>"$tmp/lw.out")
-  (cd "$(dirname "$f")" && "$scenec" --lint "$f" --to pbrt-v4 --stream-window 1 >"$tmp/ls.out" 2>&1; echo "exit $?" >>"$tmp/ls.out")
+  (cd "$(dirname "$f")" && "$scenec" --lint "$f" --to pbrt-v4 --stream-window 0 --allow-outside >"$tmp/lw.out" 2>&1; echo "exit $?" >>"$tmp/lw.out")
+  (cd "$(dirname "$f")" && "$scenec" --lint "$f" --to pbrt-v4 --stream-window 1 --allow-outside >"$tmp/ls.out" 2>&1; echo "exit $?" >>"$tmp/ls.out")
   cmp -s "$tmp/lw.out" "$tmp/ls.out" && ok || { bad "$f: lint differs when streamed"; diff "$tmp/lw.out" "$tmp/ls.out" | head -5; }
 }
 
