@@ -97,12 +97,17 @@ void StreamedConversion::convert(Scene& w) {
     }
   }
   PassContext ctx{w, pass_diags_};
+  // Merged windows: each mesh is written as it is planned and its data freed (as the whole
+  // scene's path does, driver/pipeline.cpp); the rest waits for the end. Under --lint or
+  // after an error nothing is written, but the data is freed all the same.
+  if (merged_)
+    ctx.mesh_planned = [&](MeshAsset& a) {
+      const bool writing = !o_.lint && !diags_.error_count() && !pass_diags_.error_count() && error_.empty();
+      if (writing) timer.time("write-meshes", [&] { return write_mesh_asset(a, out_path_.parent_path(), files_, error_); });
+      a.release();
+    };
   passes_->run(ctx, timer);
   if (merged_) {
-    // The window's meshes are written now and their data freed; the rest waits for the end.
-    const bool writing = !o_.lint && !diags_.error_count() && !pass_diags_.error_count() && error_.empty();
-    if (writing) timer.time("write-meshes", [&] { return write_mesh_assets(w, out_path_.parent_path(), files_, error_); });
-    for (MeshAsset& a : w.mesh_assets) a.release();
     timer.time("merge-windows", [&] {
       merge_.add(w);
       return 0;

@@ -85,13 +85,13 @@ std::shared_ptr<FileBuffer> make_string_buffer(std::string text) {
 LoadResult load_file(const std::string& path, uint64_t max_bytes, FileKind kind) {
   // Looked at before opening: opening a FIFO blocks until someone writes to it.
   struct stat st {};
-  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode) && kind == FileKind::Referenced)
+  const bool stream = ::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode);
+  if (stream && kind == FileKind::Referenced)
     return {nullptr, "not a regular file (a device or pipe is read only as the input itself)"};
   // A pipe can be read once, but the driver looks at the input more than once (the format,
   // then a streamed try that may start again whole): what was read is kept for the process.
   static std::mutex streams_mutex;
   static std::map<std::string, std::shared_ptr<FileBuffer>> streams;
-  const bool stream = ::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode);
   if (stream) {
     std::lock_guard lock(streams_mutex);
     if (auto it = streams.find(path); it != streams.end()) return {it->second, {}};
