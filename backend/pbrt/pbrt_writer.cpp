@@ -234,6 +234,7 @@ class Writer {
   } st_;
   bool header_done_ = false;
   size_t windows_ = 0;  // world() calls so far
+  std::string camera_medium_;  // LuxRender: set as the exterior at WorldEnd
 };
 
 // Keeping includes (the plan is passes/plan_include_files): switch the output to the file
@@ -398,7 +399,7 @@ void Writer::entity(const EntityRef& e) {
       // shape needs them.
       if (s_->materials[e.index].named()) material_directive(s_->materials[e.index]);
       break;
-    case EntityRef::Kind::Medium: break;  // printed before the camera
+    case EntityRef::Kind::Medium: break;  // printed with the header (media())
     case EntityRef::Kind::Light: {
       const Light& l = s_->lights[e.index];
       set_transform(l.light_to_world);
@@ -570,10 +571,14 @@ void Writer::header() {
     *b_ += '\n';
   }
   // Media first: the camera may sit in one, and MakeNamedMedium is allowed anywhere.
-  media();
+  // LuxRender ignores MakeNamedVolume and Exterior before WorldBegin (context.cpp's
+  // VERIFY_WORLD) and gives its camera the exterior in effect at WorldEnd: its media
+  // follow WorldBegin and the camera's volume is set at the end (end()).
+  if (!lux()) media();
   if (r.camera) {
     set_transform(r.camera->camera_to_world.inverse());
-    if (!r.camera->medium.empty()) set_media("", r.camera->medium);
+    if (lux()) camera_medium_ = r.camera->medium;
+    else if (!r.camera->medium.empty()) set_media("", r.camera->medium);
     plugin("Camera", *r.camera);
   }
   if (r.film) plugin("Film", *r.film);
@@ -584,6 +589,11 @@ void Writer::header() {
   if (lux() && r.renderer) plugin("Renderer", *r.renderer);
   if (r.accelerator) plugin("Accelerator", *r.accelerator);
   *b_ += "\nWorldBegin\n";
+  // WorldBegin resets the transform, not the media.
+  st_.ctm = AnimatedTransform{};
+  st_.have_ctm = true;
+  set_media("", "");
+  if (lux()) media();
   if (o_.lux_materials && o_.lux_geometry) {
     for (const std::string* name : {&o_.lux_materials_name, &o_.lux_geometry_name}) {
       *b_ += "Include ";
@@ -591,10 +601,6 @@ void Writer::header() {
       *b_ += '\n';
     }
   }
-  // WorldBegin resets the transform, not the media.
-  st_.ctm = AnimatedTransform{};
-  st_.have_ctm = true;
-  set_media("", "");
   header_done_ = true;
 }
 
@@ -644,6 +650,7 @@ void Writer::world() {
 
 void Writer::end() {
   route({});
+  if (lux() && !camera_medium_.empty()) set_media(st_.inside, camera_medium_);  // LuxRender's camera volume
   if (!v4()) *b_ += "WorldEnd\n";
 }
 

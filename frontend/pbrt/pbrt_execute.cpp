@@ -286,7 +286,12 @@ void Parser::execute() {
       g.active = 3;
       named_coordsys_["world"] = g.ctm;
       return;
-    case Directive::WorldEnd: signs_.add(Dialect::PbrtV3, l, "WorldEnd"); return;
+    case Directive::WorldEnd:
+      signs_.add(Dialect::PbrtV3, l, "WorldEnd");
+      // LuxRender's camera sits in the exterior volume in effect at WorldEnd (its
+      // Context::WorldEnd), not in the one at Camera (Exterior is a world directive there).
+      if (lux() && scene_.render.camera) scene_.render.camera->medium = g.outside_medium;
+      return;
     case Directive::AttributeBegin: world_only(l); push_state(BlockKind::Attribute, l); return;
     case Directive::AttributeEnd: pop_state(BlockKind::Attribute, l); return;
     case Directive::TransformBegin:
@@ -462,6 +467,7 @@ void Parser::execute() {
     // LuxRender
     case Directive::LightGroup: g.light_group = strings_[0]; return;
     case Directive::MakeNamedVolume: {
+      world_only(l);  // LuxRender ignores it before WorldBegin
       Medium m;
       static_cast<Plugin&>(m) = take_plugin();
       m.name = strings_[0];
@@ -475,6 +481,7 @@ void Parser::execute() {
     }
     case Directive::Exterior:
     case Directive::Interior:
+      world_only(l);
       // LuxRender's "" (or an undefined name) is the world's default volume.
       if (!strings_[0].empty() && !scene_.find_medium(strings_[0]))
         diags_.error(Group::Invalid, string_locs_.empty() ? l : string_locs_[0], strings_[0],

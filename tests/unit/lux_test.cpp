@@ -44,8 +44,9 @@ TEST_CASE("LuxRender directives: volumes, Exterior/Interior, light groups, porta
   auto l = lux(R"(Renderer "sampler"
 SurfaceIntegrator "path" "integer maxdepth" [7]
 VolumeIntegrator "single" "float stepsize" [0.5]
-MakeNamedVolume "fog" "homogeneous" "color sigma_a" [0.1 0.1 0.1] "color sigma_s" [0.5 0.5 0.5]
+Camera "perspective"
 WorldBegin
+MakeNamedVolume "fog" "homogeneous" "color sigma_a" [0.1 0.1 0.1] "color sigma_s" [0.5 0.5 0.5]
 Exterior "fog"
 LightGroup "sky"
 LightSource "sun" "vector sundir" [0 0 1]
@@ -81,16 +82,31 @@ WorldEnd
   CHECK(s.shapes[2].object_to_world.animated());
   CHECK(s.shapes[2].object_to_world.end()(0, 3) == 1);
   CHECK(s.render.transform_times_given);
+  // LuxRender's camera sits in the exterior in effect at WorldEnd.
+  CHECK(s.render.camera->medium == "fog");
 
-  // Written back as LuxRender, read again: the same IR.
+  // Written back as LuxRender, read again: the same IR. LuxRender reads volumes only in
+  // the world block, and the camera's at the end.
   const std::string text = write_pbrt_string(s, Dialect::Lux);
-  CHECK(text.find("MakeNamedVolume \"fog\" \"homogeneous\"") != std::string::npos);
+  CHECK(text.find("MakeNamedVolume \"fog\" \"homogeneous\"") > text.find("WorldBegin"));
+  Scene vacuum_last = s;  // the last shape outside no volume: the camera's is set again at the end
+  vacuum_last.shapes.back().outside_medium.clear();
+  CHECK(write_pbrt_string(vacuum_last, Dialect::Lux).find("Exterior \"\"\nShape \"sphere\"\n    \"float radius\" [ 0.5 ]\nExterior \"fog\"\nWorldEnd") != std::string::npos);
   CHECK(text.find("LightGroup \"lamps\"") != std::string::npos);
   CHECK(text.find("PortalShape") != std::string::npos);
   CHECK(text.find("VolumeIntegrator \"single\"") != std::string::npos);
   auto back = lux(text);
   REQUIRE_MESSAGE(back->ok, back->diagnostics() << text);
   CHECK(ir_difference(comparable_ir(back->scene), comparable_ir(s)) == "");
+  CHECK(back->scene.render.camera->medium == "fog");
+}
+
+TEST_CASE("LuxRender volumes and Exterior/Interior before WorldBegin are errors (LuxRender ignores them there)") {
+  for (const char* d : {"MakeNamedVolume \"fog\" \"homogeneous\"", "Exterior \"\"", "Interior \"\""}) {
+    auto l = lux(std::string(d) + "\nWorldBegin\nWorldEnd\n");
+    CHECK_MESSAGE(!l->ok, d);
+    CHECK(l->diagnostics().find("s.lxs:1:1: error: this directive belongs inside the world block") != std::string::npos);
+  }
 }
 
 TEST_CASE("LuxRender values: a bare name where a value goes is a texture; octal escapes; fresnel textures") {
@@ -361,8 +377,8 @@ WorldEnd
 }
 
 TEST_CASE("LuxRender -> pbrt: glass2 takes its index from its shapes' interior volume; metal2 from its fresnel texture") {
-  auto l = lux_as_pbrt(R"(MakeNamedVolume "water" "clear" "float fresnel" [1.33] "color absorption" [0 0 0]
-WorldBegin
+  auto l = lux_as_pbrt(R"(WorldBegin
+MakeNamedVolume "water" "clear" "float fresnel" [1.33] "color absorption" [0 0 0]
 Texture "au" "fresnel" "preset" "string name" ["gold"]
 Texture "red" "fresnel" "fresnelcolor" "color Kr" [0.8 0.2 0.2]
 MakeNamedMaterial "g2" "string type" ["glass2"]

@@ -4,9 +4,6 @@
     <medium type="homogeneous" id="smoke">
         <rgb name="sigma_t" value="0.25, 0.25, 0.25"/>
         <rgb name="albedo" value="0.8, 0.8, 0.8"/>
-        <transform name="to_world">
-            <matrix value="1 0 0 0 0 0.16439898 0.9863939 -0.9863939 0 0.9863939 -0.16439898 6.2471614 0 0 0 1"/>
-        </transform>
         <phase type="hg">
             <float name="g" value="0.3"/>
         </phase>
