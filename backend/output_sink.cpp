@@ -72,6 +72,19 @@ bool OutputSink::publish(std::string& error) {
   return true;
 }
 
+bool OutputSink::append_contents_of(const OutputSink& closed, std::string& error) {
+  if (!closed.closed_) return (error = "internal: appending a sink that is not closed", false);
+  std::FILE* f = std::fopen(closed.tmp_path_.c_str(), "rb");
+  if (!f) return (error = "cannot read back " + closed.tmp_path_ + ": " + std::strerror(errno), false);
+  std::string chunk(kFlushAt, '\0');
+  size_t n;
+  while ((n = std::fread(chunk.data(), 1, chunk.size(), f)) > 0) write(std::string_view(chunk.data(), n));
+  const bool ok = !std::ferror(f);
+  std::fclose(f);
+  if (!ok) error = "cannot read back " + closed.tmp_path_;
+  return ok;
+}
+
 bool commit_together(OutputSink& scene, std::vector<std::unique_ptr<OutputSink>>& others, std::string& error) {
   if (!scene.close(error)) return false;
   for (auto& f : others)

@@ -28,6 +28,9 @@ class OutputSink {
   bool close(std::string& error);
   bool publish(std::string& error);
 
+  // Appends what `closed` holds (a file sink closed and not published; it stays so).
+  bool append_contents_of(const OutputSink& closed, std::string& error);
+
   std::string& buffer() { return buf_; }
   void write(std::string_view s) { buf_ += s; maybe_flush(); }
   void maybe_flush() {

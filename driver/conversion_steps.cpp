@@ -39,7 +39,7 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
   // A streamed conversion's passes: pbrt to Mitsuba splits before "pbrt-to-mitsuba"; pbrt
   // to pbrt runs everything per window (and nothing after).
   const bool per_window = stage != PassStage::Merged;
-  if (stage == PassStage::Merged && !merges_windows(o, source)) return;
+  if (stage == PassStage::Merged && !merges_windows(o)) return;
   const Dialect input_dialect = source;
   // Nothing outside the input's folder tree is read unless --allow-outside (issue #7).
   const ReadPolicy reads = read_policy(o, input);
@@ -157,10 +157,8 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
   };
   if (to_lux) {
     // Meshes to PLY before pbrt-to-lux, which makes LuxRender "mesh" shapes of the
-    // trianglemeshes; streamed, the window ends here (LuxRender's volume integrator depends on
-    // every medium of the scene, so the scene is converted and printed whole, at the end).
-    if (per_window) plan_ply();
-    if (stage == PassStage::Window) return;
+    // trianglemeshes. Streamed, this runs per window.
+    plan_ply();
     pm.add("pbrt-to-lux", pbrt_to_lux);
     pm.add("check-lux-output", check_and_drop_unread_params);  // nothing LuxRender does not read is written
   } else if (per_window) {
@@ -228,9 +226,7 @@ ReadPolicy read_policy(const Options& o, const fs::path& input) {
   return o.allow_outside ? ReadPolicy::anywhere() : ReadPolicy::inside(folder_of(fs::absolute(input)));
 }
 
-bool merges_windows(const Options& o, Dialect source) {
-  return is_mitsuba_target(o) || (o.to == Format::Lux && source != Dialect::Lux);
-}
+bool merges_windows(const Options& o) { return is_mitsuba_target(o); }
 
 bool is_mitsuba_target(const Options& o) {
   return o.to && (*o.to == Format::Mitsuba || *o.to == Format::Mitsuba06 || *o.to == Format::Mitsuba3);

@@ -18,9 +18,9 @@
 namespace scenec {
 
 // Which passes: all of them (a whole scene), or those of a streamed conversion: per window,
-// then once over what the windows left. pbrt to pbrt runs everything per window; pbrt to
-// Mitsuba or LuxRender runs the pbrt passes and writes the meshes per window, and converts
-// once (merges_windows: printed whole, without the mesh data written as PLY).
+// then once over what the windows left. pbrt to pbrt or LuxRender runs everything per
+// window; pbrt to Mitsuba runs the pbrt passes and writes the meshes per window, and
+// converts once (merges_windows: printed whole, without the mesh data written as PLY).
 enum class PassStage { Whole, Window, Merged };
 
 // The passes from the source (pbrt in `source`, or Mitsuba) to what `o` asks for.
@@ -48,9 +48,8 @@ PbrtWriteOptions pbrt_write_options(const Options& o, Dialect source_dialect);
 MitsubaWriteOptions mitsuba_write_options(const Options& o, Dialect source_dialect);
 
 // Streamed, whether the windows are merged and printed whole at the end (pbrt to Mitsuba,
-// whose XML is one tree, and to LuxRender, whose volume integrator depends on the whole
-// scene) rather than printed one by one (pbrt to pbrt).
-bool merges_windows(const Options& o, Dialect source);
+// whose XML is one tree) rather than printed one by one (pbrt to pbrt or LuxRender).
+bool merges_windows(const Options& o);
 
 // Where the conversion may read: the input's folder tree, or anywhere with --allow-outside.
 ReadPolicy read_policy(const Options& o, const std::filesystem::path& input);

@@ -88,7 +88,7 @@ void StreamedConversion::convert(Scene& w) {
   if (!passes_) {
     source_ = w.dialect;  // before the passes change it
     passes_.emplace();
-    merged_ = merges_windows(o_, w.dialect);
+    merged_ = merges_windows(o_);
     add_conversion_passes(*passes_, o_, false, w.dialect, sm_, input_, out_path_,
                           merged_ ? PassStage::Window : PassStage::Whole);
     if (merged_) {
@@ -125,7 +125,14 @@ void StreamedConversion::convert(Scene& w) {
     return;
   if (!writer_) {
     if (!out_.open(o_.output, error_)) return;
-    writer_.emplace(out_, pbrt_write_options(o_, source_));
+    if (o_.to == Format::Lux) {
+      // LuxRender's header waits for the last window (PbrtStreamWriter): the world goes to
+      // a temporary file beside the output, copied after the header at the end.
+      if (!body_.open(o_.output + ".world", error_)) return;
+      writer_.emplace(out_, body_, pbrt_write_options(o_, source_));
+    } else {
+      writer_.emplace(out_, pbrt_write_options(o_, source_));
+    }
   }
   timer.time("write", [&] {
     writer_->window(w);
@@ -160,8 +167,8 @@ bool StreamedConversion::finish(Scene& last, std::string& error) {
       else write_pbrt(s, out_, pbrt_write_options(o_, source_));
       return 0;
     });
-  } else {
-    writer_->finish();
+  } else if (!timer_.time("write", [&] { return writer_->finish(error); })) {
+    return false;
   }
   return timer_.time("commit", [&] { return commit_together(out_, files_, error); });
 }

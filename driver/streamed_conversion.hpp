@@ -1,9 +1,10 @@
 // pbrt to pbrt, window by window (pbrt::WindowSink): each window the parser hands over is
 // converted by the same passes as a whole scene and printed at once (or only checked, with
-// --lint), so that a big scene is never held whole. pbrt to Mitsuba or LuxRender: each
-// window goes through the pbrt passes and its PLY meshes are written at once; the rest
-// (no mesh data) is merged, converted and printed at the end. The output files appear only when
-// the whole conversion succeeded.
+// --lint), so that a big scene is never held whole; to LuxRender the same, with the
+// header printed last (it depends on every window). pbrt to Mitsuba: each window goes
+// through the pbrt passes and its PLY meshes are written at once; the rest (no mesh data)
+// is merged, converted and printed at the end. The output files appear only when the
+// whole conversion succeeded.
 #pragma once
 #include <condition_variable>
 #include <deque>
@@ -72,12 +73,13 @@ class StreamedConversion final : public pbrt::WindowSink {
   ProgressLine& progress_;
   AssetTally& tally_;
   std::optional<PassManager> passes_;
-  // pbrt to Mitsuba or LuxRender (merges_windows): the passes after the windows, and what
+  // pbrt to Mitsuba (merges_windows): the passes after the windows, and what
   // they run on.
   bool merged_ = false;
   std::optional<PassManager> merged_passes_;
   WindowMerge merge_;
   OutputSink out_;
+  OutputSink body_;  // LuxRender: the world, until its header is known
   std::optional<PbrtStreamWriter> writer_;
   std::vector<std::unique_ptr<OutputSink>> files_;  // meshes and assets
   std::string error_;

@@ -356,7 +356,11 @@ void Converter::material(Material& m) {
       Texture f;
       f.type = "fresnelcolor";
       f.cls = Texture::Class::Fresnel;
-      f.name = m.name.empty() ? fmt::format("metal_{}_fresnel", current_) : m.name + "_fresnel";
+      // An anonymous metal's is named after its place in the file: streamed, the same
+      // material has another index in each window.
+      f.name = !m.name.empty()  ? m.name + "_fresnel"
+               : m.loc.valid() ? fmt::format("metal_{}_{}_fresnel", m.loc.file, m.loc.offset)
+                               : fmt::format("metal_{}_fresnel", current_);
       f.loc = m.loc;
       f.params.add(ParamList::make_typed(ParamType::Rgb, "Kr", r0, m.loc));
       out.add(ParamList::make_texture("fresnel", f.name, m.loc));
@@ -410,13 +414,18 @@ void Converter::medium(Medium& m) {
   }
   const float k = float(in.num({"scale"}).value_or(1));
   ParamList out;
-  for (auto [name, def] : {std::pair{"sigma_a", 0.0011f}, std::pair{"sigma_s", 2.55f}}) {
-    Param q = renamed(in.get({name}), name).value_or(ParamList::make_typed(ParamType::Rgb, name, {def, def, def}, m.loc));
+  // pbrt-v3's defaults (api.cpp MakeMedium): sigma_a (.0011, .0024, .014), sigma_s
+  // (2.55, 3.21, 3.77); a v4 scene has them written out by the downgrade.
+  using Rgb = std::array<float, 3>;
+  for (auto [name, def] : {std::pair{"sigma_a", Rgb{.0011f, .0024f, .014f}}, std::pair{"sigma_s", Rgb{2.55f, 3.21f, 3.77f}}}) {
+    Param q = renamed(in.get({name}), name).value_or(ParamList::make_typed(ParamType::Rgb, name, {def[0], def[1], def[2]}, m.loc));
     for (float& v : q.floats) v *= k;  // pbrt-v3's scale folded in
     out.add(std::move(q));
   }
   const float g = float(in.num({"g"}).value_or(0));
   out.add(ParamList::make_typed(ParamType::Rgb, "g", {g, g, g}, m.loc));
+  if (auto preset = in.str({"preset"}))
+    d_.warning(Group::Unsupported, m.loc, *preset, fmt::format("medium preset \"{}\" is not converted: sigma_a and sigma_s (or pbrt-v3's defaults) are used", *preset));
   in.consume({"preset"});
   report_unused(m, d_, "medium");
   m.params = std::move(out);
@@ -526,8 +535,12 @@ void Converter::run() {
     for (Shape& sh : od.shapes) shape(sh);
   s_.drop_untyped_shapes();
   for (Made& m : made_) {
+    // Made for a definition carried from an earlier window (streaming): printed there.
+    m.texture.carried = m.before.kind == EntityRef::Kind::Texture ? s_.textures[m.before.index].carried
+                                                                  : s_.materials[m.before.index].carried;
     s_.textures.push_back(std::move(m.texture));
     const uint32_t ti = uint32_t(s_.textures.size() - 1);
+    if (s_.textures[ti].carried) continue;
     auto it = std::find_if(s_.order.begin(), s_.order.end(),
                            [&](const EntityRef& e) { return e.kind == m.before.kind && e.index == m.before.index; });
     s_.order.insert(it, {EntityRef::Kind::Texture, ti});

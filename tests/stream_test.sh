@@ -190,5 +190,21 @@ compare "$tmp/objects.pbrt" lux --mesh-format=ply --ply-min-triangles 0
 [ "$(ls "$tmp/S/out-meshes" | wc -l)" -eq 6 ] && ok || bad "streamed LuxRender meshes: $(ls "$tmp/S/out-meshes")"
 grep -q '"plymesh"' "$tmp/S/out.pbrt" && ! grep -q '"mesh"' "$tmp/S/out.pbrt" && ok || bad "LuxRender --mesh-format=ply left inline meshes"
 
+# To LuxRender the world is printed window by window and the header at the end: a medium
+# first met in a late window still gives the header its volume integrator, and the
+# temporary copy of the world is gone. The windows are not merged (memory stays a window's).
+{
+  echo 'WorldBegin'
+  for i in 1 2 3 4; do echo "Shape \"sphere\" \"float radius\" $i"; done
+  echo 'MakeNamedMedium "late" "string type" "homogeneous" "rgb sigma_a" [0.1 0.1 0.1]'
+  echo 'MediumInterface "late" ""'
+  echo 'Shape "sphere"'
+} >"$tmp/late-medium.pbrt"
+compare "$tmp/late-medium.pbrt" lux
+sed '/^WorldBegin/q' "$tmp/S/out.pbrt" | grep -q '^VolumeIntegrator "multi"' && ok || bad "late medium: no VolumeIntegrator in the LuxRender header"
+[ "$(ls -A "$tmp/S")" = "out.pbrt" ] && ok || bad "streamed LuxRender left files: $(ls -A "$tmp/S")"
+"$scenec" "$tmp/late-medium.pbrt" --to lux -o "$tmp/S/t.lxs" --stream-window 1 --time-passes 2>&1 | grep -q merge-windows &&
+  bad "pbrt -> LuxRender merged its windows" || ok
+
 echo "stream: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

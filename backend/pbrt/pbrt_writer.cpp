@@ -84,6 +84,16 @@ class Writer {
   }
   // Streaming: the header once (from the first window's render options), then each window.
   void header();
+  // The header printed elsewhere (its state is this writer's all the same).
+  void header_into(OutputSink& o) {
+    OutputSink* keep = out_;
+    std::string* keep_b = b_;
+    out_ = &o;
+    b_ = &o.buffer();
+    header();
+    out_ = keep;
+    b_ = keep_b;
+  }
   void world();
   void end();
   void set_scene(const Scene& s) { s_ = &s; }
@@ -593,7 +603,6 @@ void Writer::header() {
   st_.ctm = AnimatedTransform{};
   st_.have_ctm = true;
   set_media("", "");
-  if (lux()) media();
   if (o_.lux_materials && o_.lux_geometry) {
     for (const std::string* name : {&o_.lux_materials_name, &o_.lux_geometry_name}) {
       *b_ += "Include ";
@@ -606,7 +615,9 @@ void Writer::header() {
 
 void Writer::world() {
   if (!header_done_) header();
-  if (windows_++ > 0) media();  // a later window's media (the first window's are in the header)
+  // A later window's media (the first window's are in the header); LuxRender's are all
+  // here, in the world block (with its split layout, in the materials file).
+  if ((windows_++ > 0 || lux()) && !(o_.lux_materials && o_.lux_geometry)) media();
   // Two threads pay off for big entities (meshes); for many small ones the two halves
   // contend for memory and the copy of the second half eats the gain (measured on the
   // benchmark's 100k-block scene): print those on one thread.
@@ -629,6 +640,9 @@ void Writer::world() {
       out_->maybe_flush();
     };
     OutputSink* main = out_;
+    out_ = o_.lux_materials;
+    b_ = &out_->buffer();
+    media();
     part(o_.lux_materials, true);
     st_.have_ctm = false;
     part(o_.lux_geometry, false);
@@ -664,21 +678,45 @@ void write_pbrt(const Scene& scene, OutputSink& out, const PbrtWriteOptions& opt
 struct PbrtStreamWriter::Impl {
   Scene empty;
   Writer w;
-  Impl(OutputSink& out, const PbrtWriteOptions& o) : w(empty, out, o) {}
+  OutputSink* out;
+  // The header printed last: the first window's render options, with the last volume
+  // integrator any window gave.
+  OutputSink* body = nullptr;
+  std::optional<RenderOptions> render;
+  std::optional<Plugin> volume_integrator;
+  Impl(OutputSink& o, OutputSink* b, const PbrtWriteOptions& opts) : w(empty, b ? *b : o, opts), out(&o), body(b) {}
 };
 
 PbrtStreamWriter::PbrtStreamWriter(OutputSink& out, const PbrtWriteOptions& opts)
-    : opts_(opts), impl_(std::make_unique<Impl>(out, opts_)) {}
+    : opts_(opts), impl_(std::make_unique<Impl>(out, nullptr, opts_)) {}
+PbrtStreamWriter::PbrtStreamWriter(OutputSink& out, OutputSink& body, const PbrtWriteOptions& opts)
+    : opts_(opts), impl_(std::make_unique<Impl>(out, &body, opts_)) {}
 PbrtStreamWriter::~PbrtStreamWriter() = default;
 
 void PbrtStreamWriter::window(const Scene& w) {
   impl_->w.set_scene(w);
+  if (impl_->body) {
+    if (!impl_->render) {
+      impl_->render = w.render;
+      OutputSink discarded;  // printed again at the end; printed now for the state it leaves
+      impl_->w.header_into(discarded);
+    }
+    if (w.render.volume_integrator) impl_->volume_integrator = w.render.volume_integrator;
+  }
   impl_->w.world();
   impl_->w.set_scene(impl_->empty);  // the window is about to go
 }
 
 void PbrtStreamWriter::materials_moved(const std::vector<uint32_t>& old_to_new) { impl_->w.materials_moved(old_to_new); }
 
-void PbrtStreamWriter::finish() { impl_->w.end(); }
+bool PbrtStreamWriter::finish(std::string& error) {
+  impl_->w.end();
+  if (!impl_->body) return true;
+  Scene h;
+  if (impl_->render) h.render = *impl_->render;
+  h.render.volume_integrator = impl_->volume_integrator;
+  Writer(h, *impl_->out, opts_).header();
+  return impl_->body->close(error) && impl_->out->append_contents_of(*impl_->body, error);
+}
 
 }  // namespace scenec

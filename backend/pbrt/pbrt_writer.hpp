@@ -6,8 +6,9 @@
 #pragma once
 #include <functional>
 #include <memory>
-#include <vector>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "backend/output_sink.hpp"
 #include "ir/scene.hpp"
@@ -41,10 +42,15 @@ void write_pbrt(const Scene& scene, OutputSink& out, const PbrtWriteOptions& opt
 class PbrtStreamWriter {
  public:
   PbrtStreamWriter(OutputSink& out, const PbrtWriteOptions& opts);
+  // LuxRender, whose header depends on every window (the volume integrator, which
+  // passes/pbrt_to_lux.cpp sets where there are media): the world goes to `body` as the
+  // windows come, and finish() prints the header into `out`, then what `body` holds.
+  PbrtStreamWriter(OutputSink& out, OutputSink& body, const PbrtWriteOptions& opts);
   ~PbrtStreamWriter();
   void window(const Scene& w);  // the first one prints the header from its render options
   void materials_moved(const std::vector<uint32_t>& old_to_new);
-  void finish();
+  // Returns false with `error` set when the body cannot be closed or read back.
+  bool finish(std::string& error);
 
  private:
   struct Impl;

@@ -376,6 +376,25 @@ WorldEnd
   CHECK(material("substrate").params.find("Kd")->floats[0] == 0.5f);
 }
 
+TEST_CASE("pbrt -> LuxRender: a homogeneous medium keeps pbrt-v3's coloured defaults, folds scale in, reports a preset") {
+  auto p = parse_pbrt(R"(WorldBegin
+MakeNamedMedium "plain" "string type" "homogeneous"
+MakeNamedMedium "scaled" "string type" "homogeneous" "rgb sigma_a" [1 2 3] "float scale" 2 "float g" 0.5
+MakeNamedMedium "milk" "string type" "homogeneous" "string preset" "Wholemilk"
+WorldEnd
+)", "p.pbrt", Dialect::PbrtV3);
+  REQUIRE(p->ok);
+  PassContext ctx{p->scene, p->diags};
+  pbrt_to_lux(ctx);
+  const Scene& s = p->scene;
+  // pbrt-v3's api.cpp MakeMedium: sigma_a (.0011, .0024, .014), sigma_s (2.55, 3.21, 3.77).
+  CHECK(s.media[0].params.find("sigma_a")->floats == std::vector<float>{.0011f, .0024f, .014f});
+  CHECK(s.media[0].params.find("sigma_s")->floats == std::vector<float>{2.55f, 3.21f, 3.77f});
+  CHECK(s.media[1].params.find("sigma_a")->floats == std::vector<float>{2, 4, 6});
+  CHECK(s.media[1].params.find("g")->floats == std::vector<float>{0.5f, 0.5f, 0.5f});
+  CHECK(p->diagnostics().find("medium preset \"Wholemilk\" is not converted") != std::string::npos);
+}
+
 TEST_CASE("LuxRender -> pbrt: glass2 takes its index from its shapes' interior volume; metal2 from its fresnel texture") {
   auto l = lux_as_pbrt(R"(WorldBegin
 MakeNamedVolume "water" "clear" "float fresnel" [1.33] "color absorption" [0 0 0]
