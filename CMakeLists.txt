@@ -150,6 +150,7 @@ add_library(scenec_driver STATIC
   driver/pipeline.cpp
   driver/conversion_steps.cpp
   driver/streamed_conversion.cpp
+  driver/lux_scan.cpp
   driver/window_merge.cpp
   driver/support_table.cpp
   driver/asset_files.cpp

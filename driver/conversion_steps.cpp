@@ -34,7 +34,8 @@ namespace scenec {
 namespace fs = std::filesystem;
 
 void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, Dialect source, SourceManager& sm,
-                           const fs::path& input, const fs::path& out_path, PassStage stage) {
+                           const fs::path& input, const fs::path& out_path, PassStage stage,
+                           const Glass2Indices* lux_glass2) {
   const bool writing = !o.lint && !o.emit_ir;
   // A streamed conversion's passes: pbrt to Mitsuba splits before "pbrt-to-mitsuba"; pbrt
   // to pbrt runs everything per window (and nothing after).
@@ -72,7 +73,7 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
   if (source == Dialect::Lux && o.to && o.to != Format::Lux) {
     if (per_window) {
       pm.add("check-lux-params", check_and_drop_unread_params);
-      pm.add("lux-to-pbrt", lux_to_pbrt);
+      pm.add("lux-to-pbrt", [lux_glass2](PassContext& c) { lux_to_pbrt(c, lux_glass2); });
     }
     source = Dialect::PbrtV3;
   }

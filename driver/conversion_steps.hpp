@@ -13,6 +13,7 @@
 #include "ir/read_policy.hpp"
 #include "ir/scene.hpp"
 #include "ir/source_manager.hpp"
+#include "passes/lux_to_pbrt.hpp"
 #include "passes/pass_manager.hpp"
 
 namespace scenec {
@@ -24,9 +25,11 @@ namespace scenec {
 enum class PassStage { Whole, Window, Merged };
 
 // The passes from the source (pbrt in `source`, or Mitsuba) to what `o` asks for.
+// `lux_glass2`: a LuxRender file's glass2 indices, scanned before a streamed conversion
+// (the windows cannot find them: driver/lux_scan.hpp).
 void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, Dialect source, SourceManager& sm,
                            const std::filesystem::path& input, const std::filesystem::path& out_path,
-                           PassStage stage = PassStage::Whole);
+                           PassStage stage = PassStage::Whole, const Glass2Indices* lux_glass2 = nullptr);
 
 // Writes the meshes passes moved into files (Scene::mesh_assets) under temporary names;
 // the sinks go to `files`, to be published with the scene. Released meshes were written

@@ -13,6 +13,7 @@
 #include "backend/pbrt/pbrt_writer.hpp"
 #include "driver/asset_files.hpp"
 #include "driver/conversion_steps.hpp"
+#include "driver/lux_scan.hpp"
 #include "driver/streamed_conversion.hpp"
 #include "frontend/mitsuba/mitsuba_lower.hpp"
 #include "frontend/mitsuba/xml_tree.hpp"
@@ -99,6 +100,11 @@ std::optional<int> Run::go() {
   if (src_ == Format::PbrtV4) fo.force_dialect = Dialect::PbrtV4;
   if (src_ == Format::Lux) fo.force_dialect = Dialect::Lux;
   fo.reads = read_policy(o_, input_);
+  Glass2Indices lux_glass2;
+  if (stream_ && src_ == Format::Lux && o_.to && *o_.to != Format::Lux) {
+    timer_.time("scan-glass2", [&] { return scan_lux_glass2(o_, fo, lux_glass2); });
+    streamed.set_lux_glass2(&lux_glass2);
+  }
   if (stream_) {
     fo.windows = &streamed;
     fo.window_entities = o_.stream_window;
@@ -252,7 +258,7 @@ int run_pipeline(const Options& o) {
   std::error_code ec;
   const bool writes_one_file = o.to && !o.output.empty() && o.output != "-" && o.includes == "flatten" &&
                                !fs::equivalent(o.input, o.output, ec);  // that refusal is the whole-scene path's
-  const bool stream = is_pbrt(*src) && !o.emit_ir && o.stream_window > 0 && (o.lint || writes_one_file);
+  const bool stream = (is_pbrt(*src) || *src == Format::Lux) && !o.emit_ir && o.stream_window > 0 && (o.lint || writes_one_file);
   if (stream)
     if (auto code = Run(o, *src, true).go()) return *code;
   return *Run(o, *src, false).go();

@@ -90,10 +90,10 @@ void StreamedConversion::convert(Scene& w) {
     passes_.emplace();
     merged_ = merges_windows(o_);
     add_conversion_passes(*passes_, o_, false, w.dialect, sm_, input_, out_path_,
-                          merged_ ? PassStage::Window : PassStage::Whole);
+                          merged_ ? PassStage::Window : PassStage::Whole, lux_glass2_);
     if (merged_) {
       merged_passes_.emplace();
-      add_conversion_passes(*merged_passes_, o_, false, w.dialect, sm_, input_, out_path_, PassStage::Merged);
+      add_conversion_passes(*merged_passes_, o_, false, w.dialect, sm_, input_, out_path_, PassStage::Merged, lux_glass2_);
     }
   }
   PassContext ctx{w, pass_diags_};
@@ -125,9 +125,10 @@ void StreamedConversion::convert(Scene& w) {
     return;
   if (!writer_) {
     if (!out_.open(o_.output, error_)) return;
-    if (o_.to == Format::Lux) {
-      // LuxRender's header waits for the last window (PbrtStreamWriter): the world goes to
-      // a temporary file beside the output, copied after the header at the end.
+    if (o_.to == Format::Lux || source_ == Dialect::Lux) {
+      // The header waits for the last window (PbrtStreamWriter: LuxRender's volume
+      // integrator, a LuxRender camera's volume): the world goes to a temporary file beside
+      // the output, copied after the header at the end.
       if (!body_.open(o_.output + ".world", error_)) return;
       writer_.emplace(out_, body_, pbrt_write_options(o_, source_));
     } else {

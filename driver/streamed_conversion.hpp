@@ -22,6 +22,7 @@
 #include "driver/progress_line.hpp"
 #include "driver/options.hpp"
 #include "frontend/pbrt/pbrt_frontend.hpp"
+#include "passes/lux_to_pbrt.hpp"
 #include "passes/pass_manager.hpp"
 
 namespace scenec {
@@ -42,6 +43,8 @@ class StreamedConversion final : public pbrt::WindowSink {
   void window(Scene& w) override;
   void materials_moved(const std::vector<uint32_t>& old_to_new) override;
   void abandon() override { abandoned_ = true; }
+  // A LuxRender file's glass2 indices, scanned before (driver/lux_scan.hpp).
+  void set_lux_glass2(const Glass2Indices* g) { lux_glass2_ = g; }
 
   bool abandoned() const { return abandoned_; }
   bool started() const { return windows_ > 0; }
@@ -87,6 +90,7 @@ class StreamedConversion final : public pbrt::WindowSink {
   size_t windows_ = 0;
   bool abandoned_ = false;
   bool threaded_ = false;  // decided by the first window
+  const Glass2Indices* lux_glass2_ = nullptr;
 
   std::thread worker_;
   PhaseTimer worker_timer_;

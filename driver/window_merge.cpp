@@ -17,9 +17,11 @@ void WindowMerge::add(Scene& w) {
   Scene& m = merged_;
   if (first_) {
     m.dialect = w.dialect;
-    m.render = std::move(w.render);
     first_ = false;
   }
+  // Every window has the render options as read, converted alike; the last one's are
+  // final (a LuxRender camera's volume is known at WorldEnd).
+  m.render = std::move(w.render);
   m.world_seen = m.world_seen || w.world_seen;
 
   // Definitions: carried ones are found in the merged scene (by name; an anonymous

@@ -12,7 +12,7 @@ namespace scenec {
 
 class WindowMerge {
  public:
-  // Moves `w`'s entities into the merged scene (the first window gives the render
+  // Moves `w`'s entities into the merged scene (the last window gives the render
   // options). `w` is left in a valid but unspecified state.
   void add(Scene& w);
   // The parser's renumbering of materials between this window and the next

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -12,6 +13,42 @@
 #include "passes/plugin_walk.hpp"
 
 namespace scenec {
+// A Lux material's identity across the windows of a streamed conversion and the scan
+// before it: its name, or where an anonymous one was written.
+std::string glass2_key(const Material& m) {
+  return m.named() ? "n " + m.name : fmt::format("@ {} {}", m.loc.file, m.loc.offset);
+}
+
+namespace {
+// The index a shape's interior volume gives its glass2 material, if any.
+std::optional<double> interior_index(const Scene& s, const Shape& sh, DiagnosticEngine* d) {
+  if (sh.material == kNone || s.materials[sh.material].type != "glass2" || sh.inside_medium.empty()) return std::nullopt;
+  const Medium* v = s.find_medium(sh.inside_medium);
+  if (!v) return std::nullopt;
+  const Param* f = v->params.find("fresnel");
+  if (d && f && f->type == ParamType::Texture)
+    d->warning(Group::Approximated, f->loc, "fresnel", "a volume's fresnel texture (dispersion) -> its index is taken as 1.5");
+  return f && f->type != ParamType::Texture && !f->floats.empty() ? f->floats[0] : 1.5;
+}
+
+template <typename F>
+void for_each_shape(const Scene& s, F&& f) {
+  for (const Shape& sh : s.shapes) f(sh);
+  for (const ObjectDef& od : s.objects)
+    for (const Shape& sh : od.shapes) f(sh);
+}
+}  // namespace
+
+void find_glass2_indices(const Scene& s, Glass2Indices& into) {
+  for_each_shape(s, [&](const Shape& sh) {
+    const std::optional<double> n = interior_index(s, sh, nullptr);
+    if (!n) return;
+    // The first shape in the file decides (by place, so that any visiting order agrees).
+    auto [it, added] = into.try_emplace(glass2_key(s.materials[sh.material]), Glass2Index{*n, sh.loc});
+    if (!added && sh.loc < it->second.at) it->second = {*n, sh.loc};
+  });
+}
+
 namespace {
 
 using In = ParamReader;
@@ -28,7 +65,7 @@ double luminance(const Param* p) {
 
 class Converter {
  public:
-  Converter(Scene& s, DiagnosticEngine& d) : s_(s), d_(d) {}
+  Converter(Scene& s, DiagnosticEngine& d, const Glass2Indices* known) : s_(s), d_(d), glass2_(known) {}
   void run();
 
  private:
@@ -51,10 +88,12 @@ class Converter {
     return std::nullopt;
   }
   // glass2's index of refraction is its interior volume's "fresnel": per glass2 material,
-  // the one its shapes' interiors give.
-  std::map<uint32_t, double> glass2_index_;
+  // the one its shapes' interiors give (Glass2Indices: found in this scene, or given by a
+  // scan of the whole file when it comes in windows).
+  const Glass2Indices* glass2_ = nullptr;
+  Glass2Indices own_glass2_;
   uint32_t current_ = 0;  // the material being converted
-  void find_glass2_indices();
+  void report_glass2_conflicts();
   void camera();
   void film();
   void filter();
@@ -67,6 +106,14 @@ class Converter {
   void area_light(AreaLight& a, const Shape& sh);
   void shape(Shape& sh);
   double area(const Shape& sh) const;  // world-space, 0 when not known
+  // Whether LuxRender renormalizes the light by its shape's area (power and efficacy on).
+  static bool renormalized(const AreaLight& a) {
+    auto num = [&](const char* n, double d) {
+      const Param* p = a.params.find(n);
+      return !p ? d : !p->floats.empty() ? double(p->floats[0]) : !p->ints.empty() ? double(p->ints[0]) : d;
+    };
+    return num("power", 100) > 0 && num("efficacy", 17) > 0;
+  }
 
   Scene& s_;
   DiagnosticEngine& d_;
@@ -475,9 +522,9 @@ void Converter::material(Material& m) {
     keep("Kt", "Kt", {1, 1, 1});
     double index = in.num({"index"}).value_or(1.5);
     if (t == "glass2") {
-      auto it = glass2_index_.find(current_);
-      index = it != glass2_index_.end() ? it->second : 1.5;
-      if (it == glass2_index_.end())
+      auto it = glass2_->find(glass2_key(m));
+      index = it != glass2_->end() ? it->second.index : 1.5;
+      if (it == glass2_->end())
         d_.warning(Group::Approximated, m.loc, "glass2",
                    "glass2 takes its index from its shapes' interior volume, and none gives one: 1.5");
     }
@@ -774,28 +821,26 @@ void colour_checkers(Scene& s) {
   }
 }
 
-void Converter::find_glass2_indices() {
-  auto visit = [&](const Shape& sh) {
-    if (sh.material == kNone || s_.materials[sh.material].type != "glass2" || sh.inside_medium.empty()) return;
-    const Medium* v = s_.find_medium(sh.inside_medium);
-    if (!v) return;
-    const Param* f = v->params.find("fresnel");
-    if (f && f->type == ParamType::Texture)
-      d_.warning(Group::Approximated, f->loc, "fresnel", "a volume's fresnel texture (dispersion) -> its index is taken as 1.5");
-    const double n = f && f->type != ParamType::Texture && !f->floats.empty() ? f->floats[0] : 1.5;
-    auto [it, added] = glass2_index_.emplace(sh.material, n);
-    if (!added && std::abs(it->second - n) > 1e-6)
+// pbrt's glass has one index: a shape whose interior gives another is told so.
+void Converter::report_glass2_conflicts() {
+  for_each_shape(s_, [&](const Shape& sh) {
+    const std::optional<double> n = interior_index(s_, sh, &d_);
+    if (!n) return;
+    const Material& m = s_.materials[sh.material];
+    auto it = glass2_->find(glass2_key(m));
+    if (it != glass2_->end() && std::abs(it->second.index - *n) > 1e-6)
       d_.warning(Group::Approximated, sh.loc, "glass2",
-                 fmt::format("glass2 \"{}\" sits in volumes of index {} and {}: pbrt's glass has one, {} is used",
-                             s_.materials[sh.material].name, it->second, n, it->second));
-  };
-  for (const Shape& sh : s_.shapes) visit(sh);
-  for (const ObjectDef& od : s_.objects)
-    for (const Shape& sh : od.shapes) visit(sh);
+                 fmt::format("glass2 \"{}\" sits in volumes of index {} and {}: pbrt's glass has one, {} is used", m.name,
+                             it->second.index, *n, it->second.index));
+  });
 }
 
 void Converter::run() {
-  find_glass2_indices();
+  if (!glass2_) {
+    find_glass2_indices(s_, own_glass2_);
+    glass2_ = &own_glass2_;
+  }
+  report_glass2_conflicts();
   film();
   camera();
   filter();
@@ -807,18 +852,41 @@ void Converter::run() {
   for (Medium& m : s_.media) medium(m);
   forget_dropped_media(s_);
   for (Light& l : s_.lights) light(l);
-  std::vector<bool> area_done(s_.area_lights.size(), false);
+  // LuxRender renormalizes an area light by the area of each shape it is on (one light per
+  // primitive, AreaLight::CreateAreaLight): a light on shapes of other areas is one pbrt
+  // area light per area. (Streamed, a window's shapes find the same light for the same area.)
+  const size_t lights = s_.area_lights.size();
+  std::vector<std::optional<AreaLight>> as_read(lights);
+  std::map<std::pair<uint32_t, double>, uint32_t> per_area;  // (light as read, shape area) -> converted light
   auto shapes = [&](auto& v) {
     for (Shape& sh : v) {
       shape(sh);
-      if (sh.area_light != kNone && !area_done[sh.area_light]) {
-        area_light(s_.area_lights[sh.area_light], sh);  // an area light is renormalized by its own shape
-        area_done[sh.area_light] = true;
+      if (sh.area_light == kNone || sh.area_light >= lights) continue;
+      const uint32_t i = sh.area_light;
+      const double key = renormalized(as_read[i] ? *as_read[i] : s_.area_lights[i]) ? area(sh) : 0.0;
+      if (!as_read[i]) {
+        as_read[i] = s_.area_lights[i];
+        area_light(s_.area_lights[i], sh);
+        per_area.emplace(std::pair{i, key}, i);
+        continue;
       }
+      auto [it, added] = per_area.emplace(std::pair{i, key}, uint32_t(s_.area_lights.size()));
+      if (added) {
+        AreaLight c = *as_read[i];
+        c.carried = false;
+        area_light(c, sh);
+        s_.area_lights.push_back(std::move(c));
+      }
+      sh.area_light = it->second;
     }
   };
   shapes(s_.shapes);
   for (ObjectDef& od : s_.objects) shapes(od.shapes);
+  // Streamed: a light the graphics state carried into this window that no shape here is
+  // on; it is never printed, and converting it needs a shape. Emptied, so that no pass
+  // reports LuxRender parameters on it.
+  for (uint32_t i = 0; i < lights; ++i)
+    if (!as_read[i] && s_.area_lights[i].carried) s_.area_lights[i].params = ParamList();
   s_.drop_untyped_shapes();
   // Fresnel textures, dropped lights and volumes: out of the declaration order.
   std::erase_if(s_.order, [&](const EntityRef& e) {
@@ -837,6 +905,6 @@ void Converter::run() {
 
 }  // namespace
 
-void lux_to_pbrt(PassContext& ctx) { Converter(ctx.scene, ctx.diags).run(); }
+void lux_to_pbrt(PassContext& ctx, const Glass2Indices* known) { Converter(ctx.scene, ctx.diags, known).run(); }
 
 }  // namespace scenec

@@ -93,6 +93,28 @@ for f in $scenes; do
   compare "$f" lux
   lint_compare "$f"
 done
+# LuxRender scenes stream too (the header printed last, glass2's indices scanned first).
+lux_scenes=""
+[ -d "$here/../shared/corpus" ] && lux_scenes=$(find "$here/../shared/corpus" -name '*.lxs' -size -20M | sort)
+for f in $lux_scenes; do
+  k=$((k + 1))
+  if [ -n "${ASAN_OPTIONS:-}" ]; then
+    [ $((k % 3)) -eq 0 ] || continue
+    n=$((n + 1))
+    case $((k / 3 % 4)) in
+      0) compare "$f" pbrt-v4 ;;
+      1) compare "$f" pbrt-v3 ;;
+      2) compare "$f" mitsuba-3 ;;
+      3) compare "$f" lux ;;
+    esac
+    continue
+  fi
+  n=$((n + 1))
+  compare "$f" pbrt-v4
+  compare "$f" pbrt-v3
+  compare "$f" mitsuba-3
+  compare "$f" lux
+done
 echo "stream: $n scenes: $same_bytes byte-identical, $same_ir identical as IR"
 
 # A version sign after the first window: the streamed try is abandoned and the whole
@@ -205,6 +227,39 @@ sed '/^WorldBegin/q' "$tmp/S/out.pbrt" | grep -q '^VolumeIntegrator "multi"' && 
 [ "$(ls -A "$tmp/S")" = "out.pbrt" ] && ok || bad "streamed LuxRender left files: $(ls -A "$tmp/S")"
 "$scenec" "$tmp/late-medium.pbrt" --to lux -o "$tmp/S/t.lxs" --stream-window 1 --time-passes 2>&1 | grep -q merge-windows &&
   bad "pbrt -> LuxRender merged its windows" || ok
+
+# LuxRender, window by window: glass2 materials printed long before the shapes that give
+# their index (a named one, and an anonymous one in an included file: the scan and the
+# conversion must name it alike), and the camera's volume given at the end of the world.
+cat >"$tmp/glass2-inc.lxo" <<'SCENE'
+Material "glass2"
+Interior "oil"
+Shape "sphere" "float radius" [0.25]
+SCENE
+cat >"$tmp/glass2.lxs" <<'SCENE'
+LookAt 0 0 5  0 0 0  0 1 0
+Camera "perspective"
+WorldBegin
+MakeNamedVolume "water" "clear" "float fresnel" [1.33]
+MakeNamedVolume "oil" "clear" "float fresnel" [1.47]
+MakeNamedMaterial "g" "string type" ["glass2"]
+Shape "sphere" "float radius" [1]
+Shape "sphere" "float radius" [2]
+Shape "sphere" "float radius" [3]
+Include "glass2-inc.lxo"
+NamedMaterial "g"
+Interior "water"
+Shape "sphere" "float radius" [4]
+Exterior "water"
+WorldEnd
+SCENE
+for to in pbrt-v4 mitsuba-3; do compare "$tmp/glass2.lxs" $to; done
+"$scenec" "$tmp/glass2.lxs" --to pbrt-v4 -o "$tmp/S/g.pbrt" --stream-window 1 -q
+grep -A4 'MakeNamedMaterial "g"' "$tmp/S/g.pbrt" | grep -q '"float eta" \[ 1.33 \]' && ok || bad "streamed glass2: not the index of its shape's volume"
+grep -B3 -A3 'radius" \[ 0.25 \]' "$tmp/S/g.pbrt" | grep -q '"float eta" \[ 1.47 \]' && ok || bad "streamed anonymous glass2 (included): not the index of its shape's volume"
+sed '/^WorldBegin/q' "$tmp/S/g.pbrt" | grep -q 'MediumInterface "" "water"' && ok || bad "streamed LuxRender camera: not in the volume given at WorldEnd"
+"$scenec" "$tmp/glass2.lxs" --to pbrt-v4 -o "$tmp/S/g.pbrt" --stream-window 1 --time-passes 2>&1 | grep -q scan-glass2 &&
+  ok || bad "LuxRender -> pbrt-v4 did not stream"
 
 echo "stream: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

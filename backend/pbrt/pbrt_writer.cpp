@@ -84,6 +84,10 @@ class Writer {
   }
   // Streaming: the header once (from the first window's render options), then each window.
   void header();
+  // LuxRender's camera volume, set at the end (end()) from the last render options seen.
+  void set_camera_medium(const RenderOptions& r) {
+    if (lux()) camera_medium_ = r.camera ? r.camera->medium : std::string();
+  }
   // The header printed elsewhere (its state is this writer's all the same).
   void header_into(OutputSink& o) {
     OutputSink* keep = out_;
@@ -679,11 +683,13 @@ struct PbrtStreamWriter::Impl {
   Scene empty;
   Writer w;
   OutputSink* out;
-  // The header printed last: the first window's render options, with the last volume
-  // integrator any window gave.
+  // The header printed last: the last window's render options (every window has the
+  // same as read, and the passes convert them alike; but LuxRender's camera volume is known
+  // only at WorldEnd, and the last window carries every medium, which LuxRender's volume
+  // integrator depends on), with the first window's media (those the header prints).
   OutputSink* body = nullptr;
-  std::optional<RenderOptions> render;
-  std::optional<Plugin> volume_integrator;
+  Scene head;
+  bool first = true;
   Impl(OutputSink& o, OutputSink* b, const PbrtWriteOptions& opts) : w(empty, b ? *b : o, opts), out(&o), body(b) {}
 };
 
@@ -696,12 +702,15 @@ PbrtStreamWriter::~PbrtStreamWriter() = default;
 void PbrtStreamWriter::window(const Scene& w) {
   impl_->w.set_scene(w);
   if (impl_->body) {
-    if (!impl_->render) {
-      impl_->render = w.render;
+    if (impl_->first) {
+      impl_->first = false;
+      for (const Medium& m : w.media)
+        if (!m.carried) impl_->head.media.push_back(m);
       OutputSink discarded;  // printed again at the end; printed now for the state it leaves
       impl_->w.header_into(discarded);
     }
-    if (w.render.volume_integrator) impl_->volume_integrator = w.render.volume_integrator;
+    impl_->head.render = w.render;
+    impl_->w.set_camera_medium(w.render);
   }
   impl_->w.world();
   impl_->w.set_scene(impl_->empty);  // the window is about to go
@@ -712,10 +721,7 @@ void PbrtStreamWriter::materials_moved(const std::vector<uint32_t>& old_to_new) 
 bool PbrtStreamWriter::finish(std::string& error) {
   impl_->w.end();
   if (!impl_->body) return true;
-  Scene h;
-  if (impl_->render) h.render = *impl_->render;
-  h.render.volume_integrator = impl_->volume_integrator;
-  Writer(h, *impl_->out, opts_).header();
+  Writer(impl_->head, *impl_->out, opts_).header();
   return impl_->body->close(error) && impl_->out->append_contents_of(*impl_->body, error);
 }
 

@@ -42,9 +42,10 @@ void write_pbrt(const Scene& scene, OutputSink& out, const PbrtWriteOptions& opt
 class PbrtStreamWriter {
  public:
   PbrtStreamWriter(OutputSink& out, const PbrtWriteOptions& opts);
-  // LuxRender, whose header depends on every window (the volume integrator, which
-  // passes/pbrt_to_lux.cpp sets where there are media): the world goes to `body` as the
-  // windows come, and finish() prints the header into `out`, then what `body` holds.
+  // A header that depends on every window (LuxRender's volume integrator, which
+  // passes/pbrt_to_lux.cpp sets where there are media; a LuxRender camera's volume, known
+  // at WorldEnd): the world goes to `body` as the windows come, and finish() prints the
+  // header (the last window's render options) into `out`, then what `body` holds.
   PbrtStreamWriter(OutputSink& out, OutputSink& body, const PbrtWriteOptions& opts);
   ~PbrtStreamWriter();
   void window(const Scene& w);  // the first one prints the header from its render options

@@ -291,6 +291,7 @@ void Parser::execute() {
       // LuxRender's camera sits in the exterior volume in effect at WorldEnd (its
       // Context::WorldEnd), not in the one at Camera (Exterior is a world directive there).
       if (lux() && scene_.render.camera) scene_.render.camera->medium = g.outside_medium;
+      if (lux() && render_as_read_ && render_as_read_->camera) render_as_read_->camera->medium = g.outside_medium;  // later windows
       return;
     case Directive::AttributeBegin: world_only(l); push_state(BlockKind::Attribute, l); return;
     case Directive::AttributeEnd: pop_state(BlockKind::Attribute, l); return;

@@ -200,6 +200,33 @@ WorldEnd
   CHECK(p.params.find("scale")->floats[0] == 0.5f);
 }
 
+TEST_CASE("LuxRender -> pbrt: one area light on shapes of other areas is renormalized by each shape's own area") {
+  // LuxRender makes one light per primitive and scales each by its own area.
+  auto l = lux_as_pbrt(R"(WorldBegin
+AttributeBegin
+  AreaLightSource "area" "color L" [1 1 1]
+  Shape "sphere" "float radius" [1]
+  Shape "sphere" "float radius" [2]
+  Shape "sphere" "float radius" [1]
+AttributeEnd
+AttributeBegin
+  AreaLightSource "area" "color L" [1 1 1] "float power" [0]
+  Shape "sphere" "float radius" [1]
+  Shape "sphere" "float radius" [2]
+AttributeEnd
+WorldEnd
+)");
+  const Scene& s = l->scene;
+  auto scale = [&](size_t shape) { return s.area_lights[s.shapes[shape].area_light].params.find("scale")->floats[0]; };
+  const double pi2 = std::numbers::pi * std::numbers::pi;
+  CHECK(scale(0) == doctest::Approx(1700 / (4 * pi2)).epsilon(1e-5));
+  CHECK(scale(1) == doctest::Approx(1700 / (16 * pi2)).epsilon(1e-5));
+  CHECK(s.shapes[2].area_light == s.shapes[0].area_light);  // the same area: the same light
+  // Without power the light does not depend on the shape: one light.
+  CHECK(s.shapes[3].area_light == s.shapes[4].area_light);
+  CHECK(s.area_lights.size() == 3);
+}
+
 TEST_CASE("LuxRender -> pbrt: materials (matte's 0.9 default, roughness as alpha, mix weights, metals), the colored checker, the screen window") {
   auto l = lux_as_pbrt(R"(Camera "perspective" "float fov" [30] "float screenwindow" [-1 1 -0.5 0.5]
 WorldBegin
@@ -260,7 +287,7 @@ TEST_CASE("shared corpus: every LuxRender scene converts to pbrt-v3, pbrt-v4, Mi
       REQUIRE(p->ok);
       PassManager pm;
       pm.add("check-lux-params", check_and_drop_unread_params);
-      pm.add("lux-to-pbrt", lux_to_pbrt);
+      pm.add("lux-to-pbrt", [](PassContext& c) { lux_to_pbrt(c); });
       const bool mitsuba = target == Dialect::Mitsuba06 || target == Dialect::Mitsuba3;
       add_pbrt_conversion_passes(pm, Dialect::PbrtV3, mitsuba ? Dialect::PbrtV4 : target, !mitsuba);
       if (mitsuba) {
