@@ -26,7 +26,12 @@ void mark_environment_maps(PassContext& ctx) {
   for (Light& l : ctx.scene.lights) {
     const bool mitsuba = d == Dialect::Mitsuba06 || d == Dialect::Mitsuba3;
     const bool is_env = mitsuba ? l.type == "envmap" : (l.type == "infinite" || l.type == "infinitesample" || l.type == "exinfinite");
-    if (!is_env) continue;
+    // A goniometric light's image is a map of directions too, read like an environment
+    // map (pbrt-v3 and LuxRender: equirect; pbrt-v4: equal-area, square) in a frame whose y
+    // and z are swapped by both (pbrt-v3 GonioPhotometricLight::Scale, pbrt-v4
+    // GoniometricLight::Create's swapYZ): the same resampling carries it over.
+    const bool is_gonio = !mitsuba && l.type == "goniometric";
+    if (!is_env && !is_gonio) continue;
     const char* file = mitsuba || d == Dialect::PbrtV4 ? "filename" : "mapname";
     const Param* f = l.params.peek(file);
     if (!f && d == Dialect::PbrtV4) f = l.params.peek("mapname");  // read as v4 from an ambiguous file
@@ -34,7 +39,7 @@ void mark_environment_maps(PassContext& ctx) {
     if (!f || f->strings.empty() || f->strings[0].empty()) continue;
     l.env_mapping = env_mapping_read_by(d);
     l.env_gamma = env_gamma_read_by(d);
-    if (d == Dialect::Lux) {
+    if (d == Dialect::Lux && !is_gonio) {
       const Param* mp = l.params.peek("mapping");
       const std::string m = mp && !mp->strings.empty() ? mp->strings[0] : "latlong";
       l.env_mapping = m == "angular" ? EnvMapping::LuxAngular : m == "vcross" ? EnvMapping::LuxVCross : EnvMapping::Equirect;

@@ -3,6 +3,8 @@
 // square decoded as its file says; pbrt-v3 an equirect image with 8-bit values taken raw
 // (lights/infinite.cpp never linearizes); Mitsuba an equirect image decoded as its file
 // says (0.6's "gamma" overrides); LuxRender its "mapping" and "gamma" (default 1, raw).
+// Goniometric lights' images are marked the same way (pbrt and LuxRender read them as
+// their environment maps).
 // The asset plan compares these with the target's (passes/plan_assets.cpp).
 #pragma once
 #include "passes/pass_manager.hpp"

@@ -127,6 +127,20 @@ check v3-back-to-v4 0 "$scenec" "$tmp/out-pbrt-v3/scene.pbrt" --to pbrt-v4 -o "$
 p=$("$tool" power "$tmp/back/textures/sky-latlong-equalarea.exr" equalarea 2>/dev/null)
 same_power "$p" "$sky_in" 1e-5 && same_sun "$p" "$sky_in" 8 && ok || bad "v4 -> v3 -> v4 map: $p vs $sky_in"
 
+# A goniometric light's image is a map of directions like an environment map: pbrt-v3's
+# equirect one becomes pbrt-v4's square equal-area one, and back, with the same power.
+mkdir -p "$tmp/gonio"
+"$tool" make "$tmp/gonio/beam.exr" 64 32
+printf 'WorldBegin\nLightSource "goniometric" "string mapname" "beam.exr" "rgb I" [1 1 1]\nWorldEnd\n' >"$tmp/gonio/s.pbrt"
+check gonio-v3-to-v4 0 "$scenec" "$tmp/gonio/s.pbrt" --to pbrt-v4 -o "$tmp/gonio4/s.pbrt"
+grep -q '"string filename" \[ "beam-equalarea.exr" \]' "$tmp/gonio4/s.pbrt" && ok || bad "goniometric v3 -> v4: $(grep -A2 gonio "$tmp/gonio4/s.pbrt")"
+"$tool" info "$tmp/gonio4/beam-equalarea.exr" | grep -q '64x64\|64 x 64' && ok || bad "goniometric v3 -> v4: not square: $("$tool" info "$tmp/gonio4/beam-equalarea.exr")"
+g_in=$("$tool" power "$tmp/gonio/beam.exr" equirect) g4=$("$tool" power "$tmp/gonio4/beam-equalarea.exr" equalarea)
+same_power "$g4" "$g_in" 1e-5 && same_sun "$g4" "$g_in" 8 && ok || bad "goniometric v3 -> v4: power $g4, source $g_in"
+check gonio-v4-to-v3 0 "$scenec" "$tmp/gonio4/s.pbrt" --to pbrt-v3 -o "$tmp/gonio3/s.pbrt"
+g3=$("$tool" power "$tmp/gonio3/beam-equalarea-latlong.exr" equirect 2>/dev/null)
+same_power "$g3" "$g_in" 1e-5 && same_sun "$g3" "$g_in" 8 && ok || bad "goniometric v3 -> v4 -> v3: power $g3, source $g_in"
+
 # Streamed and whole conversions write the same files.
 check v4-to-v3-whole 0 "$scenec" "$tmp/v4/scene.pbrt" --to pbrt-v3 -o "$tmp/whole/scene.pbrt" --stream-window 0
 cmp -s "$tmp/whole/scene.pbrt" "$tmp/out-pbrt-v3/scene.pbrt" &&
