@@ -5,7 +5,13 @@
 #include "backend/mitsuba/mitsuba_writer.hpp"
 #include "backend/output_sink.hpp"
 #include "backend/pbrt/pbrt_writer.hpp"
+#include <stdlib.h>
+
+#include <cstdlib>
+#include <filesystem>
+
 #include "driver/conversion_steps.hpp"
+#include "driver/streamed_conversion.hpp"
 #include "frontend/image/image_reader.hpp"
 #include "frontend/mesh/obj_reader.hpp"
 #include "frontend/mesh/ply_reader.hpp"
@@ -86,6 +92,52 @@ int run_mitsuba(const uint8_t* data, size_t size) {
   return 0;
 }
 
+// pbrt and LuxRender window by window (windows of one entity), as the driver streams a
+// conversion into a file: the carried copies, the passes per window, the merge for Mitsuba,
+// LuxRender's header printed last. The files go to a folder of this process's own, which
+// is all a scene can reach (nothing outside it is read).
+std::string stream_dir;  // removed at exit
+void remove_stream_folder() {
+  std::error_code ec;
+  std::filesystem::remove_all(stream_dir, ec);
+}
+const std::string& stream_folder() {
+  if (stream_dir.empty()) {
+    char name[] = "/tmp/scenec-fuzz-stream-XXXXXX";
+    if (!mkdtemp(name)) std::abort();
+    stream_dir = std::string(name) + "/";
+    std::atexit(remove_stream_folder);
+  }
+  return stream_dir;
+}
+
+int run_stream(const uint8_t* data, size_t size) {
+  const bool lux = size > 0 && data[0] == 'L';  // one byte of the input picks the frontend
+  for (Format to : {Format::PbrtV4, Format::Mitsuba3, Format::Lux}) {
+    Options o;
+    o.to = to;
+    o.threads = 1;
+    o.quiet = true;
+    o.stream_window = 1;
+    o.input = stream_folder() + (lux ? "in.lxs" : "in.pbrt");
+    o.output = stream_folder() + (to == Format::Mitsuba3 ? "out.xml" : to == Format::Lux ? "out.lxs" : "out.pbrt");
+    SourceManager sm;
+    DiagnosticEngine diags;
+    PhaseTimer timer;
+    ProgressLine progress(true);
+    AssetTally tally;
+    StreamedConversion streamed(o, diags, sm, timer, o.input, o.output, progress, tally);
+    pbrt::FrontendOptions fo = frontend_options(lux ? std::optional(Dialect::Lux) : std::nullopt);
+    fo.windows = &streamed;
+    fo.window_entities = 1;
+    Scene scene;
+    const bool ok = pbrt::parse_string(text_of(data + (lux ? 1 : 0), size - (lux ? 1 : 0)), o.input, scene, sm, diags, fo);
+    std::string err;
+    if (ok && !streamed.abandoned() && streamed.started()) streamed.finish(scene, err);
+  }
+  return 0;
+}
+
 int run_ply(const uint8_t* data, size_t size) {
   PlyMesh m;
   std::string err;
@@ -124,6 +176,7 @@ const std::vector<Target>& targets() {
   static const std::vector<Target> all = {
       {"pbrt", run_pbrt, {".pbrt"}},
       {"lux", run_lux, {".lxs", ".lxm", ".lxo"}},
+      {"stream", run_stream, {".pbrt"}},
       {"mitsuba", run_mitsuba, {".xml"}},
       {"ply", run_ply, {".ply"}},
       {"obj", run_obj, {".obj"}},
