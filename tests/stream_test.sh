@@ -69,11 +69,13 @@ fi
 # swept, to one target in turn, so that the pass stays within CI's time; the normal build
 # sweeps every scene to both targets, and the special cases below run in both builds.
 [ -n "${ASAN_OPTIONS:-}" ] && echo "stream: sanitizer build: every third corpus scene, to one target in turn"
+# LuxRender scenes stream too (the header printed last, glass2's indices scanned first).
+[ -d "$here/../shared/corpus" ] && scenes="$scenes $(find "$here/../shared/corpus" -name '*.lxs' -size -20M | sort)"
 n=0
 k=0
 for f in $scenes; do
   # Files that only an Include pulls in are fragments of a scene, not scenes.
-  grep -qE '^[[:space:]]*WorldBegin' "$f" || continue
+  case $f in *.pbrt) grep -qE '^[[:space:]]*WorldBegin' "$f" || continue ;; esac
   k=$((k + 1))
   if [ -n "${ASAN_OPTIONS:-}" ]; then
     [ $((k % 3)) -eq 0 ] || continue
@@ -92,28 +94,6 @@ for f in $scenes; do
   compare "$f" mitsuba-3
   compare "$f" lux
   lint_compare "$f"
-done
-# LuxRender scenes stream too (the header printed last, glass2's indices scanned first).
-lux_scenes=""
-[ -d "$here/../shared/corpus" ] && lux_scenes=$(find "$here/../shared/corpus" -name '*.lxs' -size -20M | sort)
-for f in $lux_scenes; do
-  k=$((k + 1))
-  if [ -n "${ASAN_OPTIONS:-}" ]; then
-    [ $((k % 3)) -eq 0 ] || continue
-    n=$((n + 1))
-    case $((k / 3 % 4)) in
-      0) compare "$f" pbrt-v4 ;;
-      1) compare "$f" pbrt-v3 ;;
-      2) compare "$f" mitsuba-3 ;;
-      3) compare "$f" lux ;;
-    esac
-    continue
-  fi
-  n=$((n + 1))
-  compare "$f" pbrt-v4
-  compare "$f" pbrt-v3
-  compare "$f" mitsuba-3
-  compare "$f" lux
 done
 echo "stream: $n scenes: $same_bytes byte-identical, $same_ir identical as IR"
 

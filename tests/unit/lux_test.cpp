@@ -25,6 +25,14 @@ namespace fs = std::filesystem;
 
 namespace {
 std::unique_ptr<Parsed> lux(const std::string& text) { return parse_pbrt(text, "s.lxs", Dialect::Lux); }
+// A pbrt-v3 scene through pbrt-to-lux alone.
+std::unique_ptr<Parsed> pbrt_as_lux(const std::string& text) {
+  auto p = parse_pbrt(text, "p.pbrt", Dialect::PbrtV3);
+  REQUIRE_MESSAGE(p->ok, p->diagnostics());
+  PassContext ctx{p->scene, p->diags};
+  pbrt_to_lux(ctx);
+  return p;
+}
 }  // namespace
 
 TEST_CASE("LuxRender LookAt is x-mirrored relative to pbrt's; Transform means the same") {
@@ -328,7 +336,7 @@ TEST_CASE("shared corpus: every LuxRender scene converts to pbrt-v3, pbrt-v4, Mi
 }
 
 TEST_CASE("pbrt -> LuxRender: power 0 keeps L, I as L, scale as gain, the colour checker as a float one driving a mix, mix weights, defaults") {
-  auto p = parse_pbrt(R"(WorldBegin
+  auto p = pbrt_as_lux(R"(WorldBegin
 Texture "c" "spectrum" "checkerboard" "rgb tex1" [1 0 0] "rgb tex2" [0 0 1] "float uscale" [4]
 MakeNamedMaterial "a" "string type" "matte"
 MakeNamedMaterial "b" "string type" "glass" "float eta" 1.33
@@ -339,10 +347,7 @@ AttributeBegin
 AttributeEnd
 LightSource "point" "rgb I" [5 5 5] "rgb scale" [1 0.5 0.5]
 WorldEnd
-)", "p.pbrt", Dialect::PbrtV3);
-  REQUIRE(p->ok);
-  PassContext ctx{p->scene, p->diags};
-  pbrt_to_lux(ctx);
+)");
   const Scene& s = p->scene;
   CHECK(s.dialect == Dialect::Lux);
   const AreaLight& a = s.area_lights[0];
@@ -372,16 +377,13 @@ WorldEnd
 }
 
 TEST_CASE("pbrt -> LuxRender: plastic and uber Ks scale a Fresnel term, glossy's Ks is the reflectance; no specular part is matte") {
-  auto p = parse_pbrt(R"(WorldBegin
+  auto p = pbrt_as_lux(R"(WorldBegin
 MakeNamedMaterial "plastic" "string type" "plastic" "rgb Kd" [0.5 0.5 0.5] "rgb Ks" [0.5 0.25 1]
 MakeNamedMaterial "uber" "string type" "uber" "rgb Ks" [1 1 1] "float index" 2 "rgb Kr" [0.3 0.3 0.3]
 MakeNamedMaterial "flat" "string type" "uber" "rgb Kd" [0.6 0.6 0.6] "rgb Ks" [0 0 0] "float roughness" 0.3
 MakeNamedMaterial "substrate" "string type" "substrate"
 WorldEnd
-)", "p.pbrt", Dialect::PbrtV3);
-  REQUIRE(p->ok);
-  PassContext ctx{p->scene, p->diags};
-  pbrt_to_lux(ctx);
+)");
   const Scene& s = p->scene;
   auto material = [&](const char* n) -> const Material& { return s.materials[s.find_material(n)]; };
   // pbrt-v3's plastic: Ks x FresnelDielectric(1.5): 0.04 Ks at normal incidence.
@@ -404,15 +406,12 @@ WorldEnd
 }
 
 TEST_CASE("pbrt -> LuxRender: a homogeneous medium keeps pbrt-v3's coloured defaults, folds scale in, reports a preset") {
-  auto p = parse_pbrt(R"(WorldBegin
+  auto p = pbrt_as_lux(R"(WorldBegin
 MakeNamedMedium "plain" "string type" "homogeneous"
 MakeNamedMedium "scaled" "string type" "homogeneous" "rgb sigma_a" [1 2 3] "float scale" 2 "float g" 0.5
 MakeNamedMedium "milk" "string type" "homogeneous" "string preset" "Wholemilk"
 WorldEnd
-)", "p.pbrt", Dialect::PbrtV3);
-  REQUIRE(p->ok);
-  PassContext ctx{p->scene, p->diags};
-  pbrt_to_lux(ctx);
+)");
   const Scene& s = p->scene;
   // pbrt-v3's api.cpp MakeMedium: sigma_a (.0011, .0024, .014), sigma_s (2.55, 3.21, 3.77).
   CHECK(s.media[0].params.find("sigma_a")->floats == std::vector<float>{.0011f, .0024f, .014f});
