@@ -36,7 +36,11 @@ for t in "${targets[@]}"; do
     done
   done
   log="$b/fuzz-$t.log"
-  "$b/tests/fuzz_$t" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
+  # Images: inputs up to 4 KB. A header may claim up to 4096 values per byte of file (what
+  # compression allows), and zero-filling those for 64 KB inputs held the rate at 430/s.
+  max_len=65536
+  [ "$t" = image ] && max_len=4096
+  "$b/tests/fuzz_$t" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -max_len="$max_len" -print_final_stats=1 \
     -artifact_prefix="$top/tests/fuzz/regressions/$t/" "$work" "$seeds" "$top/tests/fuzz/regressions/$t" >"$log" 2>&1 || true
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1 || true)
   found=$(find "$top/tests/fuzz/regressions/$t" -type f | wc -l || true)
