@@ -15,6 +15,7 @@
 #include "passes/legalize_pbrt.hpp"
 #include "passes/plan_mitsuba_meshes.hpp"
 #include "passes/mitsuba_to_pbrt.hpp"
+#include "ir/image.hpp"
 #include "passes/pbrt_downgrade.hpp"
 #include "passes/sun_position.hpp"
 #include "tests/support/test_support.hpp"
@@ -374,6 +375,21 @@ TEST_CASE("Mitsuba 0.6 <animation>: two keyframes become the IR's two ends and r
     <transform time="1"/><transform time="1"/></animation></shape></scene>)");
   CHECK_FALSE(bad->ok);
   CHECK(bad->diags.render_text(bad->sm).find("must increase") != std::string::npos);
+}
+
+TEST_CASE("Mitsuba 0.6 <srgb> is gamma-encoded: to pbrt it is decoded, as to Mitsuba 3") {
+  auto l = lower_text(R"(<scene version="0.6.0">
+  <bsdf type="diffuse" id="d"><srgb name="reflectance" value="#18455c"/></bsdf>
+  <bsdf type="diffuse" id="e"><srgb name="reflectance" value="0.5, 0.5, 0.5"/></bsdf>
+</scene>)");
+  REQUIRE(l->ok);
+  PassContext ctx{l->scene, l->diags};
+  mitsuba_to_pbrt(ctx);
+  const auto& d = l->scene.materials[l->scene.find_material("d")].params.find("reflectance")->floats;
+  REQUIRE(d.size() == 3);
+  CHECK(d[0] == doctest::Approx(srgb_to_linear(0x18 / 255.f)));  // 0.0091, not 0.094
+  CHECK(d[2] == doctest::Approx(srgb_to_linear(0x5c / 255.f)));
+  CHECK(l->scene.materials[l->scene.find_material("e")].params.find("reflectance")->floats[0] == doctest::Approx(0.2140).epsilon(1e-3));
 }
 
 TEST_CASE("Mitsuba conductors: 0.6 defaults to copper, Mitsuba 3 to a perfect mirror; a lone eta or k keeps the rest") {
