@@ -60,7 +60,15 @@ for scene in meshes blocks; do
     row "v3 -> LuxRender, meshes to PLY" "" "$t" "$m"
     rm -rf "$work/lux"
     read -r t m < <(run "$b/scenec" "$f" --to lux -o "$work/lux/$scene.lxs" -q)
-    row "v3 -> LuxRender, inline meshes" "" "$t" "$m"
+    row "v3 -> LuxRender, inline, streamed" "" "$t" "$m"
+    rm -rf "$work/lux"
+    read -r t m < <(run "$b/scenec" "$f" --to lux -o "$work/lux/$scene.lxs" -q --stream-window 0)
+    row "v3 -> LuxRender, inline, whole" "" "$t" "$m"
+    # The LuxRender file back: streamed (with the glass2 scan) and whole.
+    read -r t m < <(run "$b/scenec" "$work/lux/$scene.lxs" --to pbrt-v4 -o "$work/lux-v4.pbrt" -q)
+    row "LuxRender -> v4, streamed" "" "$t" "$m"
+    read -r t m < <(run "$b/scenec" "$work/lux/$scene.lxs" --to pbrt-v4 -o "$work/lux-v4.pbrt" -q --stream-window 0)
+    row "LuxRender -> v4, whole" "" "$t" "$m"
   fi
 done
 # Meshes that a conversion from Mitsuba reads itself (OBJ): each is written as PLY and
