@@ -31,7 +31,15 @@ ImageFormat sniff(std::string_view b) {
   if (starts_with(b, "\xff\xd8")) return ImageFormat::Jpeg;
   if (starts_with(b, "BM")) return ImageFormat::Bmp;
   if (starts_with(b, "#?RADIANCE") || starts_with(b, "#?RGBE")) return ImageFormat::Hdr;
-  return ImageFormat::Tga;  // TGA has no magic number: stb_image decides
+  // TGA has no magic number: its header's colour-map type (0 or 1) and image type
+  // (1-3 uncompressed, 9-11 run-length) are what stb_image tests too. Anything else is
+  // refused here, so that stb never sees the formats we do not read (PNM, PSD, GIF, PIC):
+  // fuzzing found a signed overflow in its PNM header parser.
+  if (b.size() >= 18) {
+    const auto map = static_cast<unsigned char>(b[1]), type = static_cast<unsigned char>(b[2]);
+    if (map <= 1 && (type == 1 || type == 2 || type == 3 || type == 9 || type == 10 || type == 11)) return ImageFormat::Tga;
+  }
+  return ImageFormat::Unknown;
 }
 
 bool read_bytes(const std::string& path, std::string& bytes, std::string& err, size_t limit = size_t(-1)) {
@@ -220,7 +228,10 @@ bool decode_image(std::string_view bytes, std::string_view name, Image& out, std
   out = Image{};
   const ImageFormat f = sniff(bytes);
   if (format) *format = f;
-  bool ok = f == ImageFormat::Exr ? decode_exr(bytes, out, err) : f == ImageFormat::Pfm ? decode_pfm(bytes, out, err) : decode_stb(bytes, out, err);
+  bool ok = f == ImageFormat::Unknown ? (err = "is not an image scenec reads (OpenEXR, PFM, PNG, JPEG, TGA, BMP, Radiance HDR)", false)
+            : f == ImageFormat::Exr   ? decode_exr(bytes, out, err)
+            : f == ImageFormat::Pfm   ? decode_pfm(bytes, out, err)
+                                      : decode_stb(bytes, out, err);
   if (!ok) err = fmt::format("{} {}", name, err);
   return ok;
 }
@@ -237,6 +248,8 @@ bool read_image_info(const std::string& path, ImageInfo& info, std::string& err)
   if (!read_bytes(path, head, err, 1 << 18)) return (err = path + " " + err, false);
   info = ImageInfo{};
   info.format = sniff(head);
+  if (info.format == ImageFormat::Unknown)
+    return (err = path + " is not an image scenec reads (OpenEXR, PFM, PNG, JPEG, TGA, BMP, Radiance HDR)", false);
   if (info.format == ImageFormat::Exr) {
     try {
       Imf::InputFile file(path.c_str());
