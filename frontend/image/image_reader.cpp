@@ -186,9 +186,47 @@ bool decode_exr(std::string_view b, Image& out, std::string& err) {
   return true;
 }
 
+// Debian's stb_image (2022-09) writes past its Huffman table for a JPEG DHT segment whose
+// code counts add up to more than 256 (later stb refuses it: "bad DHT header"); fuzzing
+// found it. Every DHT of the file is checked before stb sees it, scans included (a
+// progressive JPEG has tables between them).
+bool jpeg_huffman_tables_ok(std::string_view b) {
+  // Past the end stb reads zeros, and so does this.
+  auto at = [&](size_t i) { return i < b.size() ? static_cast<unsigned char>(b[i]) : 0; };
+  size_t i = 2;  // after SOI
+  while (i + 4 <= b.size()) {
+    if (at(i) != 0xFF || at(i + 1) == 0xFF) {  // entropy-coded data, or fill bytes
+      ++i;
+      continue;
+    }
+    const unsigned char m = at(i + 1);
+    if (m == 0x00 || m == 0x01 || (m >= 0xD0 && m <= 0xD8)) {  // stuffing, TEM, RSTn, SOI: no length
+      i += 2;
+      continue;
+    }
+    if (m == 0xD9) return true;  // EOI
+    const size_t len = size_t(at(i + 2)) << 8 | at(i + 3);
+    if (len < 2) return true;  // stb reports it
+    if (m == 0xC4) {  // a truncated one too: stb reads it
+      for (size_t p = i + 4, end = i + 2 + len; p < end;) {
+        if (p + 17 > end) return false;
+        size_t codes = 0;
+        for (size_t k = 1; k <= 16; ++k) codes += at(p + k);
+        if (codes > 256) return false;
+        p += 17 + codes;
+      }
+    }
+    if (i + 2 + len > b.size()) return true;  // truncated
+    i += 2 + len;
+  }
+  return true;
+}
+
 // --- stb_image: PNG, JPEG, TGA, BMP, Radiance HDR.
 bool decode_stb(std::string_view b, Image& out, std::string& err) {
   if (b.size() > size_t(INT32_MAX)) return (err = "is too large", false);
+  if (starts_with(b, "\xff\xd8") && !jpeg_huffman_tables_ok(b))
+    return (err = "is not a valid JPEG file (a Huffman table of more than 256 codes)", false);
   const auto* data = reinterpret_cast<const stbi_uc*>(b.data());
   const int len = int(b.size());
   int w = 0, h = 0, c = 0;
@@ -272,6 +310,8 @@ bool read_image_info(const std::string& path, ImageInfo& info, std::string& err)
     info.precision = Image::Precision::Float;
   } else {
     const auto* data = reinterpret_cast<const stbi_uc*>(head.data());
+    if (info.format == ImageFormat::Jpeg && !jpeg_huffman_tables_ok(head))
+      return (err = path + " is not a valid JPEG file (a Huffman table of more than 256 codes)", false);
     if (!stbi_info_from_memory(data, int(head.size()), &info.width, &info.height, &info.channels))
       return (err = fmt::format("{} is not an image scenec reads ({})", path, stbi_failure_reason()), false);
     info.precision = stbi_is_hdr_from_memory(data, int(head.size()))       ? Image::Precision::Float
