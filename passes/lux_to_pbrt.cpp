@@ -106,13 +106,11 @@ class Converter {
   void area_light(AreaLight& a, const Shape& sh);
   void shape(Shape& sh);
   double area(const Shape& sh) const;  // world-space, 0 when not known
+  // LuxRender's area light defaults: 100 W at 17 lm/W.
+  static constexpr double kPower = 100, kEfficacy = 17;
   // Whether LuxRender renormalizes the light by its shape's area (power and efficacy on).
   static bool renormalized(const AreaLight& a) {
-    auto num = [&](const char* n, double d) {
-      const Param* p = a.params.find(n);
-      return !p ? d : !p->floats.empty() ? double(p->floats[0]) : !p->ints.empty() ? double(p->ints[0]) : d;
-    };
-    return num("power", 100) > 0 && num("efficacy", 17) > 0;
+    return a.params.float_or("power", float(kPower)) > 0 && a.params.float_or("efficacy", float(kEfficacy)) > 0;
   }
 
   Scene& s_;
@@ -763,7 +761,7 @@ void Converter::area_light(AreaLight& a, const Shape& sh) {
   const std::optional<Param> Lv = light_spectrum(in.get({"L"}), a);
   const Param* L = Lv ? &*Lv : nullptr;
   double gain = in.num({"gain"}).value_or(1);
-  const double power = in.num({"power"}).value_or(100), efficacy = in.num({"efficacy"}).value_or(17);
+  const double power = in.num({"power"}).value_or(kPower), efficacy = in.num({"efficacy"}).value_or(kEfficacy);
   if (power > 0 && efficacy > 0) {
     const double A = area(sh);
     if (A > 0) gain *= power * efficacy / (A * std::numbers::pi * luminance(L));

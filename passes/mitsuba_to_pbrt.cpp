@@ -1,6 +1,5 @@
 #include "passes/mitsuba_to_pbrt.hpp"
 
-#include "ir/image.hpp"
 
 #include "passes/param_reader.hpp"
 #include "passes/plugin_walk.hpp"
@@ -1124,15 +1123,7 @@ void Converter::run() {
 
 void mitsuba_to_pbrt(PassContext& ctx) {
   if (ctx.scene.dialect != Dialect::Mitsuba06 && ctx.scene.dialect != Dialect::Mitsuba3) return;
-  // Mitsuba 0.6's <srgb> values are gamma-encoded (as its #rrggbb form); pbrt's rgb is
-  // linear. Decoded first, as passes/mitsuba_version.cpp does for Mitsuba 3.
-  for_each_plugin(ctx.scene, [](PluginCategory, Plugin& p, const Material*) {
-    for (Param& q : p.params.items())
-      if (q.type == ParamType::Rgb && q.spelled_type == "srgb") {
-        for (float& c : q.floats) c = srgb_to_linear(c);
-        q.spelled_type = {};
-      }
-  });
+  decode_srgb_params(ctx.scene);  // pbrt's rgb is linear
   Converter c(ctx.scene, ctx.diags);
   c.run();
 }

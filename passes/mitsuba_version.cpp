@@ -554,15 +554,9 @@ void convert_mitsuba_version(PassContext& ctx, Dialect target) {
   Scene& s = ctx.scene;
   if (s.dialect == target || (target != Dialect::Mitsuba06 && target != Dialect::Mitsuba3)) return;
   const bool up = target == Dialect::Mitsuba3;
+  if (up) decode_srgb_params(s);  // Mitsuba 3 reads no <srgb>
   for_each_plugin(s, [&](PluginCategory, Plugin& p, const Material*) {
     for (Param& q : p.params.items()) q.name = up ? mitsuba_snake_case(q.name) : mitsuba_camel_case(q.name);
-    // Mitsuba 3 reads no <srgb>: the values decoded to linear rgb, as 0.6 did.
-    if (up)
-      for (Param& q : p.params.items())
-        if (q.type == ParamType::Rgb && q.spelled_type == "srgb") {
-          for (float& c : q.floats) c = c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
-          q.spelled_type = {};
-        }
     // 0.6 reads a list of n values without wavelengths as its n spectral bins, uniform over
     // 360-830 nm; Mitsuba 3 needs wavelength:value pairs: the bins' centers.
     if (up)

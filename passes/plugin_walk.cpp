@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "ir/image.hpp"
+
 namespace scenec {
 
 void for_each_plugin(Scene& s, const PluginVisitor& visit) {
@@ -68,6 +70,16 @@ bool material_uses_textures(const Scene& s, uint32_t material, int depth) {
 }  // namespace scenec
 
 namespace scenec {
+
+void decode_srgb_params(Scene& s) {
+  for_each_plugin(s, [](PluginCategory, Plugin& p, const Material*) {
+    for (Param& q : p.params.items())
+      if (q.type == ParamType::Rgb && q.spelled_type == "srgb") {
+        for (float& c : q.floats) c = srgb_to_linear(c);
+        q.spelled_type = {};
+      }
+  });
+}
 
 void forget_dropped_media(Scene& s) {
   std::vector<std::string> gone;

@@ -22,6 +22,10 @@ void for_each_transform(Scene& s, const TransformVisitor& visit);
 // and outsides, the camera, lights) becomes "no medium", and they leave the declaration order.
 void forget_dropped_media(Scene& s);
 
+// Mitsuba 0.6's <srgb> values (gamma-encoded, as its #rrggbb form) decoded to linear rgb,
+// in every plugin: what Mitsuba 3 and pbrt read.
+void decode_srgb_params(Scene& s);
+
 // Whether a material, or one nested in it, reads a texture.
 bool material_uses_textures(const Scene& s, uint32_t material, int depth = 0);
 

@@ -222,11 +222,18 @@ bool jpeg_huffman_tables_ok(std::string_view b) {
   return true;
 }
 
+// What may reach stb_image (decoding, or reading a header): only the formats we read, and
+// no JPEG whose Huffman tables it would overrun.
+bool stb_may_read(std::string_view b, ImageFormat f, std::string& err) {
+  if (f == ImageFormat::Unknown) return (err = "is not an image scenec reads (OpenEXR, PFM, PNG, JPEG, TGA, BMP, Radiance HDR)", false);
+  if (f == ImageFormat::Jpeg && !jpeg_huffman_tables_ok(b))
+    return (err = "is not a valid JPEG file (a Huffman table of more than 256 codes)", false);
+  return true;
+}
+
 // --- stb_image: PNG, JPEG, TGA, BMP, Radiance HDR.
 bool decode_stb(std::string_view b, Image& out, std::string& err) {
   if (b.size() > size_t(INT32_MAX)) return (err = "is too large", false);
-  if (starts_with(b, "\xff\xd8") && !jpeg_huffman_tables_ok(b))
-    return (err = "is not a valid JPEG file (a Huffman table of more than 256 codes)", false);
   const auto* data = reinterpret_cast<const stbi_uc*>(b.data());
   const int len = int(b.size());
   int w = 0, h = 0, c = 0;
@@ -266,10 +273,9 @@ bool decode_image(std::string_view bytes, std::string_view name, Image& out, std
   out = Image{};
   const ImageFormat f = sniff(bytes);
   if (format) *format = f;
-  bool ok = f == ImageFormat::Unknown ? (err = "is not an image scenec reads (OpenEXR, PFM, PNG, JPEG, TGA, BMP, Radiance HDR)", false)
-            : f == ImageFormat::Exr   ? decode_exr(bytes, out, err)
-            : f == ImageFormat::Pfm   ? decode_pfm(bytes, out, err)
-                                      : decode_stb(bytes, out, err);
+  bool ok = f == ImageFormat::Exr   ? decode_exr(bytes, out, err)
+            : f == ImageFormat::Pfm ? decode_pfm(bytes, out, err)
+                                    : stb_may_read(bytes, f, err) && decode_stb(bytes, out, err);
   if (!ok) err = fmt::format("{} {}", name, err);
   return ok;
 }
@@ -286,8 +292,6 @@ bool read_image_info(const std::string& path, ImageInfo& info, std::string& err)
   if (!read_bytes(path, head, err, 1 << 18)) return (err = path + " " + err, false);
   info = ImageInfo{};
   info.format = sniff(head);
-  if (info.format == ImageFormat::Unknown)
-    return (err = path + " is not an image scenec reads (OpenEXR, PFM, PNG, JPEG, TGA, BMP, Radiance HDR)", false);
   if (info.format == ImageFormat::Exr) {
     try {
       Imf::InputFile file(path.c_str());
@@ -310,8 +314,7 @@ bool read_image_info(const std::string& path, ImageInfo& info, std::string& err)
     info.precision = Image::Precision::Float;
   } else {
     const auto* data = reinterpret_cast<const stbi_uc*>(head.data());
-    if (info.format == ImageFormat::Jpeg && !jpeg_huffman_tables_ok(head))
-      return (err = path + " is not a valid JPEG file (a Huffman table of more than 256 codes)", false);
+    if (!stb_may_read(head, info.format, err)) return (err = path + " " + err, false);
     if (!stbi_info_from_memory(data, int(head.size()), &info.width, &info.height, &info.channels))
       return (err = fmt::format("{} is not an image scenec reads ({})", path, stbi_failure_reason()), false);
     info.precision = stbi_is_hdr_from_memory(data, int(head.size()))       ? Image::Precision::Float
