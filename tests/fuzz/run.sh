@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Fuzzes every target (or those named) for SECONDS each with libFuzzer, under AddressSanitizer
 # and UndefinedBehaviorSanitizer: installs clang and its runtime if missing, builds into
-# build-fuzz/, seeds each target from corpus/, tests/ and ../shared/corpus (file endings as
-# `fuzz_replay --list` gives them), and keeps what it finds in tests/fuzz/regressions/<target>/
-# (the test suite replays those: tests/fuzz/replay_test.sh). Prints the executions per target.
+# build-fuzz/ (with an instrumented OpenEXR: tests/fuzz/build_openexr.sh), seeds each target
+# from corpus/, tests/ and ../shared/corpus (tests/fuzz/seeds.sh), and keeps what it finds
+# in tests/fuzz/regressions/<target>/ (the test suite replays those: tests/fuzz/replay_test.sh).
+# Prints the executions per target.
 #   bash tests/fuzz/run.sh [SECONDS=300] [TARGET...]
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../.." && pwd)
@@ -21,20 +22,21 @@ if [ -n "$missing" ]; then
 fi
 SCENEC_DEPS_ONLY=1 bash "$top/driver/install-deps.sh"  # the libraries
 b="$top/build-fuzz"
-CXX=clang++ cmake -S "$top" -B "$b" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSCENEC_FUZZ=ON >/dev/null
+# OpenEXR built from Debian's source with the same instrumentation (stb_image is compiled into
+# the fuzz binaries: tests/fuzz/stb_instrumented.cpp); Debian's own library if that fails.
+exr=()
+if bash "$top/tests/fuzz/build_openexr.sh" "$b/openexr"; then
+  exr=(-DOpenEXR_DIR="$b/openexr/lib/cmake/OpenEXR")
+fi
+CXX=clang++ cmake -S "$top" -B "$b" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSCENEC_FUZZ=ON "${exr[@]}" >/dev/null
 cmake --build "$b" -j "$(nproc)" >/dev/null
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] && mapfile -t targets < <("$b/tests/fuzz_replay" --list | cut -d' ' -f1)
 for t in "${targets[@]}"; do
-  endings=$("$b/tests/fuzz_replay" --list | awk -v t="$t" '$1 == t { $1 = ""; print }')
   work="$b/fuzz-corpus/$t"
   seeds="$b/fuzz-seeds/$t"
-  mkdir -p "$work" "$seeds" "$top/tests/fuzz/regressions/$t"
-  for e in $endings; do
-    for dir in "$top/corpus" "$top/tests" "$top/../shared/corpus"; do
-      [ -d "$dir" ] && find "$dir" -name "*$e" -size -1M -not -path '*/regressions/*' -exec cp -n {} "$seeds/" \; 2>/dev/null || true
-    done
-  done
+  mkdir -p "$work" "$top/tests/fuzz/regressions/$t"
+  bash "$top/tests/fuzz/seeds.sh" "$b" "$t" "$seeds"
   log="$b/fuzz-$t.log"
   # Images: inputs up to 4 KB. A header may claim up to 4096 values per byte of file (what
   # compression allows), and zero-filling those for 64 KB inputs held the rate at 430/s.
