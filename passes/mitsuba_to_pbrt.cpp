@@ -1062,14 +1062,15 @@ void Converter::run() {
     if (a.type != ParamType::Texture) continue;
     if (std::string name = float_texture(a.strings[0]); !name.empty()) a.strings = {name};
   }
-  // Mix operands name materials that may be wrappers: point them at what they wrap.
-  for (auto& m : s_.materials)
-    if (m.type == "mix")
-      if (Param* ops = m.params.find("materials"))
-        for (auto& name : ops->strings) {
-          uint32_t i = resolve(s_.find_material(name));
-          if (i != kNone) name = "#" + std::to_string(i);  // renamed below, once names settle
-        }
+  // Mix operands name materials that may be wrappers: point them at what they wrap. Which
+  // one is kept as an index, and named below, once names settle.
+  struct MixOperand { uint32_t mix; size_t operand; uint32_t material; };
+  std::vector<MixOperand> mix_operands;
+  for (uint32_t k = 0; k < s_.materials.size(); ++k)
+    if (s_.materials[k].type == "mix")
+      if (Param* ops = s_.materials[k].params.find("materials"))
+        for (size_t j = 0; j < ops->strings.size(); ++j)
+          if (uint32_t i = resolve(s_.find_material(ops->strings[j])); i != kNone) mix_operands.push_back({k, j, i});
   for (auto& sh : s_.shapes) {
     bool two = sh.material != kNone && s_.materials[sh.material].type == "twosided";
     if (sh.material != kNone && !two && s_.materials[sh.material].type != "interface")
@@ -1111,11 +1112,8 @@ void Converter::run() {
     m.type.clear();  // no longer a material (legalization and printing skip it)
     m.params = ParamList();
   }
-  for (auto& m : s_.materials)
-    if (m.type == "mix")
-      if (Param* ops = m.params.find("materials"))
-        for (auto& name : ops->strings)
-          if (!name.empty() && name[0] == '#') name = s_.materials[std::stoul(name.substr(1))].name;
+  for (const MixOperand& o : mix_operands)
+    s_.materials[o.mix].params.find("materials")->strings[o.operand] = s_.materials[o.material].name;
   s_.dialect = Dialect::PbrtV4;
 }
 

@@ -1,5 +1,6 @@
 #include "frontend/mitsuba/mitsuba_lower.hpp"
 
+#include <charconv>
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -77,8 +78,17 @@ class Lowerer {
     else if (v.tag == "rgb" || v.tag == "srgb" || v.tag == "color") {
       p.type = ParamType::Rgb;
       if (v.tag != "rgb") p.spelled_type = v.tag == "srgb" ? "srgb" : "color";
-      if (!val.empty() && val[0] == '#' && val.size() == 7) {  // Mitsuba 0.6 accepts #rrggbb
-        for (int k = 0; k < 3; ++k) p.floats.push_back(float(std::stoi(val.substr(1 + 2 * k, 2), nullptr, 16)) / 255.f);
+      if (!val.empty() && val[0] == '#') {  // Mitsuba 0.6 accepts #rrggbb
+        for (int k = 0; k < 3 && val.size() == 7; ++k) {
+          unsigned byte = 0;  // unsigned: from_chars then takes no sign
+          const char* from = val.data() + 1 + 2 * k;
+          if (auto r = std::from_chars(from, from + 2, byte, 16); r.ec == std::errc() && r.ptr == from + 2)
+            p.floats.push_back(float(byte) / 255.f);
+        }
+        if (p.floats.size() != 3) {
+          d_.error(Group::Invalid, v.loc, p.name, fmt::format("<{}> value \"{}\" is not #rrggbb (six hexadecimal digits)", v.tag, val));
+          return true;
+        }
       } else {
         if (!numbers(0)) return true;
         if (p.floats.size() == 1) p.floats = {p.floats[0], p.floats[0], p.floats[0]};

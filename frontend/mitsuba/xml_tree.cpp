@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cstring>
 #include <cctype>
 #include <filesystem>
@@ -37,7 +38,8 @@ std::optional<Version> parse_version(std::string_view s) {
     size_t start = i;
     while (i < s.size() && std::isdigit(uint8_t(s[i]))) ++i;
     if (i == start) return std::nullopt;
-    *parts[k] = std::stoi(std::string(s.substr(start, i - start)));
+    // from_chars, not stoi: a number past int's range is no version (stoi would throw).
+    if (std::from_chars(s.data() + start, s.data() + i, *parts[k]).ec != std::errc()) return std::nullopt;
     if (k < 2) {
       if (i >= s.size() || s[i] != '.') return k >= 1 ? std::optional(v) : std::nullopt;
       ++i;

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <numbers>
 
+#include <fmt/format.h>
+
 #include "backend/mitsuba/mitsuba_writer.hpp"
 #include "frontend/mitsuba/mitsuba_lower.hpp"
 #include "ir/ir_printer.hpp"
@@ -375,6 +377,21 @@ TEST_CASE("Mitsuba 0.6 <animation>: two keyframes become the IR's two ends and r
     <transform time="1"/><transform time="1"/></animation></shape></scene>)");
   CHECK_FALSE(bad->ok);
   CHECK(bad->diags.render_text(bad->sm).find("must increase") != std::string::npos);
+}
+
+TEST_CASE("a #rrggbb colour takes six hexadecimal digits and nothing else") {
+  for (const char* bad : {"#zz0000", "#-1ffff", "#+1ffff", "#1z2233", "#12345"}) {
+    auto l = lower_text(fmt::format(R"(<scene version="0.6.0">
+  <bsdf type="diffuse"><srgb name="reflectance" value="{}"/></bsdf>
+</scene>)", bad));
+    CHECK_FALSE(l->ok);
+    CHECK_MESSAGE(l->diags.render_text(l->sm).find(fmt::format("s.xml:2:24: error: <srgb> value \"{}\" is not #rrggbb", bad)) != std::string::npos,
+                  l->diags.render_text(l->sm));
+  }
+  auto good = lower_text(R"(<scene version="0.6.0"><bsdf type="diffuse" id="d"><srgb name="reflectance" value="#FF8000"/></bsdf></scene>)");
+  REQUIRE(good->ok);
+  const auto& f = good->scene.materials[good->scene.find_material("d")].params.find("reflectance")->floats;
+  CHECK(f == std::vector<float>{1.f, 128 / 255.f, 0.f});
 }
 
 TEST_CASE("Mitsuba 0.6 <srgb> is gamma-encoded: to pbrt it is decoded, as to Mitsuba 3") {

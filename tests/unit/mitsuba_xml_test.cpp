@@ -46,6 +46,12 @@ TEST_CASE("versions, single quotes, ids") {
   CHECK_FALSE(old->scene->version.is_v3_family());
 }
 
+TEST_CASE("a version number past int's range is a located error, not an exception (fuzzing)") {
+  auto l = load("<scene version=\"33333333333333333333.0.0\">\n  <integrator type=\"path\"/>\n</scene>\n");
+  CHECK_FALSE(l->scene);
+  CHECK(l->text().find("s.xml:1:1: error: scene version \"33333333333333333333.0.0\" is not of the form 0.6.0") != std::string::npos);
+}
+
 TEST_CASE("<default>, $name and -D") {
   const char* xml = "<scene version=\"3.0.0\">\n  <default name=\"spp\" value=\"16\"/>\n"
                     "  <sampler type=\"independent\"><integer name=\"sample_count\" value=\"$spp\"/></sampler>\n"
