@@ -1,6 +1,8 @@
 #include <malloc.h>
 
 #include <cstring>
+#include <exception>
+#include <new>
 #include <iostream>
 
 #include "driver/diff_command.hpp"
@@ -23,8 +25,19 @@ int main(int argc, char** argv) {
     std::cout << scenec::support_table_markdown();
     return 0;
   }
-  if (argc >= 2 && std::strcmp(argv[1], "diff") == 0) return scenec::run_diff(argc - 1, argv + 1);
-  scenec::Options opts;
-  if (auto code = scenec::parse_options(argc, argv, opts)) return *code;
-  return scenec::run_pipeline(opts);
+  // An exception that reaches here (memory ran out; or a defect of ours) is reported and
+  // ends the run with code 5. Caught, it unwinds the stack: the temporary output files are
+  // removed as the sinks are destroyed, so nothing is left (uncaught, the program would abort
+  // and leave them).
+  try {
+    if (argc >= 2 && std::strcmp(argv[1], "diff") == 0) return scenec::run_diff(argc - 1, argv + 1);
+    scenec::Options opts;
+    if (auto code = scenec::parse_options(argc, argv, opts)) return *code;
+    return scenec::run_pipeline(opts);
+  } catch (const std::bad_alloc&) {
+    std::cerr << "scenec: error: out of memory (no output file is left behind)\n";
+  } catch (const std::exception& e) {
+    std::cerr << "scenec: internal error: " << e.what() << " (no output file is left behind; please report it, with the input)\n";
+  }
+  return 5;
 }

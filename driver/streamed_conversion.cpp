@@ -38,7 +38,8 @@ void StreamedConversion::push(Task t) {
   }
   if (!worker_.joinable()) worker_ = std::thread([this] { worker_loop(); });
   std::unique_lock lock(mutex_);
-  changed_.wait(lock, [&] { return queue_.size() < kMaxWaiting * 2; });  // a window and its remap each
+  changed_.wait(lock, [&] { return queue_.size() < kMaxWaiting * 2 || worker_error_; });  // a window and its remap each
+  if (worker_error_) std::rethrow_exception(worker_error_);
   queue_.push_back(std::move(t));
   changed_.notify_all();
 }
@@ -54,7 +55,15 @@ void StreamedConversion::worker_loop() {
       queue_.pop_front();
       changed_.notify_all();
     }
-    run(t);
+    try {
+      run(t);
+    } catch (...) {  // std::bad_alloc, say: the parser's thread throws it again (push, finish)
+      std::lock_guard lock(mutex_);
+      worker_error_ = std::current_exception();
+      queue_.clear();
+      changed_.notify_all();
+      return;
+    }
   }
 }
 
@@ -144,6 +153,7 @@ void StreamedConversion::convert(Scene& w) {
 bool StreamedConversion::finish(Scene& last, std::string& error) {
   push({std::make_unique<Scene>(std::move(last)), {}});
   stop_worker();
+  if (worker_error_) std::rethrow_exception(worker_error_);
   if (merged_) {
     PassContext ctx{merge_.scene(), pass_diags_};
     merged_passes_->run(ctx, timer_);

@@ -8,6 +8,7 @@
 #pragma once
 #include <condition_variable>
 #include <deque>
+#include <exception>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -93,6 +94,7 @@ class StreamedConversion final : public pbrt::WindowSink {
   const Glass2Indices* lux_glass2_ = nullptr;
 
   std::thread worker_;
+  std::exception_ptr worker_error_;  // what the worker threw: thrown again on this thread
   PhaseTimer worker_timer_;
   std::mutex mutex_;
   std::condition_variable changed_;

@@ -140,5 +140,33 @@ for t in pbrt-v4 pbrt-v3 mitsuba-3 lux; do
   [ "$same" = 1 ] && pass=$((pass + 1)) || fail=$((fail + 1))
 done
 
+# Memory that runs out (a 35 MB mesh under a 150 MB address-space limit) is exit code 5 and
+# a message, and no file is left behind: the exception unwinds to main, also from the
+# window worker and the printing threads. Before, std::bad_alloc aborted (134) and left
+# the temporary output. Not under the sanitizers: they reserve terabytes of address space.
+if [ -z "${ASAN_OPTIONS:-}" ]; then
+  awk 'BEGIN { print "LookAt 0 0 5 0 0 0 0 1 0\nCamera \"perspective\"\nWorldBegin"
+    printf "Shape \"trianglemesh\" \"point3 P\" ["; for (i = 0; i < 3000000; ++i) printf "%d 0 1 ", i
+    print "] \"integer indices\" [0 1 2]" }' >big.pbrt
+  printf 'WorldBegin\nShape "sphere"\n' >small.pbrt
+  for t in pbrt-v4 mitsuba-3 lux; do
+    for args in "-j 1" "-j 2" "-j 2 --stream-window 0"; do
+      rm -rf out
+      # shellcheck disable=SC2086
+      (ulimit -v 150000; timeout 60 "$scenec" big.pbrt --to $t $args -o out/scene.out) >log 2>&1
+      got=$?
+      left=$(find out -type f 2>/dev/null | wc -l)
+      if [ "$got" -eq 5 ] && grep -qF "scenec: error: out of memory (no output file is left behind)" log && [ "$left" -eq 0 ]; then
+        pass=$((pass + 1))
+      else
+        fail=$((fail + 1)); echo "FAIL out-of-memory $t $args: exit $got, $left files left:"; head -3 log
+      fi
+    done
+    # The limit leaves room for a small scene: the failure above is the mesh's.
+    if (ulimit -v 150000; "$scenec" small.pbrt --to $t -q -o small/scene.out) >log 2>&1; then pass=$((pass + 1)); else
+      fail=$((fail + 1)); echo "FAIL out-of-memory: a small scene fails under the limit too"; head -3 log; fi
+  done
+fi
+
 echo "limits: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -1,13 +1,14 @@
 #include "backend/pbrt/pbrt_writer.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <algorithm>
+#include <memory>
 #include <optional>
-#include <thread>
 
 #include <fmt/format.h>
 
+#include "ir/joining_thread.hpp"
 #include "ir/number_format.hpp"
 
 namespace scenec {
@@ -48,15 +49,15 @@ void append_numbers(std::string& out, const T* v, size_t n, size_t per_line, uns
     return;
   }
   std::vector<std::string> parts(threads);
-  std::vector<std::thread> pool;
+  std::vector<std::unique_ptr<JoiningThread>> pool;
   size_t step = (n + threads - 1) / threads;
   step = (step + per_line - 1) / per_line * per_line;  // keep line breaks where one thread would put them
   for (unsigned t = 1; t < threads; ++t) {
     size_t b = std::min(n, t * step), e = std::min(n, (t + 1) * step);
-    pool.emplace_back([&, t, b, e] { chunk(parts[t], b, e); });
+    pool.push_back(std::make_unique<JoiningThread>([&, t, b, e] { chunk(parts[t], b, e); }));
   }
   chunk(out, 0, std::min(n, step));
-  for (auto& th : pool) th.join();
+  for (auto& th : pool) th->join();
   for (unsigned t = 1; t < threads; ++t) out += parts[t];
 }
 
@@ -516,7 +517,7 @@ void Writer::world_in_parallel() {
     OutputSink piece;
     Writer helper(*s_, piece, helper_opts);
     helper.st_ = std::move(second);
-    std::thread t([&] {
+    JoiningThread t([&] {
       for (size_t k = m; k < j; ++k) helper.entity(order[k]);
     });
     for (size_t k = i; k < m; ++k) {
