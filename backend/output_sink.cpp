@@ -20,9 +20,15 @@ bool OutputSink::open(const std::string& path, std::string& error) {
     is_stdout_ = true;
     return true;
   }
+  // What is there already must be a file: the rename below would put a regular file in
+  // place of a device, a FIFO or a socket (as root, /dev/null or /dev/full itself).
+  std::error_code ec;
+  if (const auto st = std::filesystem::status(path, ec); !ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
+    error = std::filesystem::is_directory(st) ? "it is a folder" : "it is not a regular file (for standard output write -, to check without writing use --lint)";
+    return false;
+  }
   // The output's folder is made if it is missing (as for the files written beside it).
   if (const auto dir = std::filesystem::path(path).parent_path(); !dir.empty()) {
-    std::error_code ec;
     std::filesystem::create_directories(dir, ec);
   }
   tmp_path_ = path + ".scenec-tmp-" + std::to_string(::getpid());

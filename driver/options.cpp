@@ -144,6 +144,10 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
     o.emit_ir = emit;
   }
   o.diagnostics_json = diag_format == "json";
+  if (app.count("--output") && o.output.empty()) {  // not standard output: that is `-o -` or no -o
+    std::cerr << "scenec: error: -o needs a file name (- for standard output)\n";
+    return kExitUsage;
+  }
   for (auto& d : defines) {
     auto eq = d.find('=');
     if (eq == std::string::npos) {

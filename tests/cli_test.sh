@@ -107,6 +107,27 @@ cp "$scene" "$tmp/in.pbrt"
 check overwrite 3 "$scenec" "$tmp/in.pbrt" --to pbrt-v4 -o "$tmp/in.pbrt"
 contains overwrite "refusing to overwrite"
 cmp -s "$scene" "$tmp/in.pbrt" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: the input was changed"; }
+# An output that is there and is not a file is refused before anything is written: the
+# rename into place would have put a regular file in place of a FIFO or a device (run as
+# root, -o /dev/null replaced /dev/null). A character device is made here, not /dev's used.
+mkfifo "$tmp/out-fifo"
+check output-fifo 3 timeout 20 "$scenec" "$scene" --to pbrt-v4 -o "$tmp/out-fifo"
+contains output-fifo "cannot write \"$tmp/out-fifo\": it is not a regular file"
+[ -p "$tmp/out-fifo" ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: the FIFO was replaced"; }
+ln -s "$tmp/out-fifo" "$tmp/out-fifo-link"
+check output-fifo-link 3 timeout 20 "$scenec" "$scene" --to mitsuba-3 -o "$tmp/out-fifo-link"
+[ -p "$tmp/out-fifo" ] && [ -L "$tmp/out-fifo-link" ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: the link or the FIFO was replaced"; }
+if mknod "$tmp/null" c 1 3 2>/dev/null; then
+  check output-device 3 "$scenec" "$scene" --to lux -o "$tmp/null"
+  [ -c "$tmp/null" ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: the device was replaced"; }
+else
+  echo "cli: not root, no device made: -o onto a device not tested"
+fi
+check output-folder 3 "$scenec" "$scene" --to pbrt-v4 -o "$tmp"
+contains output-folder "it is a folder"
+check output-empty 2 "$scenec" "$scene" --to pbrt-v4 -o ""
+contains output-empty "-o needs a file name"
+[ -z "$(find "$tmp" -name '*scenec-tmp*')" ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: temporary files left"; }
 printf 'WorldBegin\nShape "sphere"\nShape "plymesh" "string filename" "C:\\x.ply"\n' >"$tmp/bad.pbrt"
 check syntax 1 "$scenec" "$tmp/bad.pbrt" --to pbrt-v4 -o "$tmp/bad-out.pbrt"
 contains syntax "bad.pbrt:3:38: error: unknown escape sequence"
