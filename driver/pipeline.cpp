@@ -238,8 +238,9 @@ int Run::whole_scene(bool mitsuba_in) {
 int run_pipeline(const Options& o) {
   std::optional<Format> src = o.from ? o.from : detect_format(o.input);
   if (!src) {
-    if (!std::filesystem::exists(o.input)) {
-      std::cerr << fmt::format("scenec: error: cannot read \"{}\": no such file\n", o.input);
+    std::error_code ec;  // (an unreadable folder on the way is an error code, not an exception)
+    if (!std::filesystem::exists(o.input, ec)) {
+      std::cerr << fmt::format("scenec: error: cannot read \"{}\": {}\n", o.input, ec ? ec.message() : "no such file");
       return kExitIo;
     }
     std::cerr << fmt::format("scenec: error: cannot tell the format of \"{}\"; give --from ({})\n", o.input,

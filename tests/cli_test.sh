@@ -123,6 +123,15 @@ if mknod "$tmp/null" c 1 3 2>/dev/null; then
 else
   echo "cli: not root, no device made: -o onto a device not tested"
 fi
+# An input behind a folder the user cannot enter: a located I/O error, not an exception
+# (std::filesystem::exists threw). Needs root, to run scenec as nobody.
+if [ "$(id -u)" -eq 0 ] && su nobody -s /bin/sh -c "test -x '$scenec'" 2>/dev/null; then
+  mkdir -p "$tmp/locked/in" && printf 'WorldBegin\n' >"$tmp/locked/in/a" && chmod 755 "$tmp" && chmod 700 "$tmp/locked"
+  check unreadable-folder 3 su nobody -s /bin/sh -c "'$scenec' '$tmp/locked/in/a' --to pbrt-v4"
+  contains unreadable-folder "cannot read \"$tmp/locked/in/a\": Permission denied"
+else
+  echo "cli: not root (or nobody cannot run scenec): an unreadable input folder not tested"
+fi
 check output-folder 3 "$scenec" "$scene" --to pbrt-v4 -o "$tmp"
 contains output-folder "it is a folder"
 check output-empty 2 "$scenec" "$scene" --to pbrt-v4 -o ""
