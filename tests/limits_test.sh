@@ -7,7 +7,7 @@
 set -u
 scenec=$(realpath "$1")
 tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+trap 'umount "$tmp/full" 2>/dev/null; rm -rf "$tmp"' EXIT
 cd "$tmp" || exit 1
 pass=0
 fail=0
@@ -166,6 +166,25 @@ if [ -z "${ASAN_OPTIONS:-}" ]; then
     if (ulimit -v 150000; "$scenec" small.pbrt --to $t -q -o small/scene.out) >log 2>&1; then pass=$((pass + 1)); else
       fail=$((fail + 1)); echo "FAIL out-of-memory: a small scene fails under the limit too"; head -3 log; fi
   done
+fi
+
+# A disk that fills up (a 64 KB tmpfs; needs root and a kernel that lets it mount): exit 3,
+# the file and the reason, and no file left behind, also for the meshes written beside.
+mkdir -p full
+if mount -t tmpfs -o size=64k tmpfs full 2>/dev/null; then
+  awk 'BEGIN { print "WorldBegin"; printf "Shape \"trianglemesh\" \"point3 P\" ["; for (i = 0; i < 30000; ++i) printf "%d 0 1 ", i
+    print "] \"integer indices\" [0 1 2]" }' >mid.pbrt
+  for t in pbrt-v4 mitsuba-3 lux; do
+    "$scenec" mid.pbrt --to $t -q -o full/out/scene.out >log 2>&1
+    got=$?
+    left=$(find full -type f | wc -l)
+    if [ "$got" -eq 3 ] && grep -qF "No space left on device" log && [ "$left" -eq 0 ]; then pass=$((pass + 1)); else
+      fail=$((fail + 1)); echo "FAIL disk-full $t: exit $got, $left files left:"; head -3 log; fi
+    rm -rf full/out
+  done
+  umount full
+else
+  echo "limits: no tmpfs could be mounted (not root?): a full disk not tested"
 fi
 
 echo "limits: $pass passed, $fail failed"
