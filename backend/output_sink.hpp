@@ -31,6 +31,7 @@ class OutputSink {
   // Appends what `closed` holds (a file sink closed and not published; it stays so).
   bool append_contents_of(const OutputSink& closed, std::string& error);
 
+  const std::string& path() const { return path_; }  // as opened ("-": stdout; empty: a string)
   std::string& buffer() { return buf_; }
   void write(std::string_view s) { buf_ += s; maybe_flush(); }
   void maybe_flush() {

@@ -44,6 +44,14 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
   const Dialect input_dialect = source;
   // Nothing outside the input's folder tree is read unless --allow-outside (issue #7).
   const ReadPolicy reads = read_policy(o, input);
+  // The files the input names, before any pass renames one: none may be written over.
+  if (writing && per_window) {
+    AssetPlanOptions no;
+    no.input_dir = folder_of(input);
+    no.sources = &sm;
+    no.per_file_folders = mitsuba_in;
+    pm.add("note-referenced-files", [no](PassContext& c) { note_referenced_files(c, no); });
+  }
   // How the source renderer reads its environment maps, before any pass renames them.
   if (o.to && !o.emit_ir && per_window) pm.add("mark-environment-maps", mark_environment_maps);
   // Inline meshes a renderer would reject (indices out of range...): errors, before anything.
@@ -234,6 +242,22 @@ bool is_mitsuba_target(const Options& o) {
 }
 
 Dialect mitsuba_target(const Options& o) { return o.to == Format::Mitsuba06 ? Dialect::Mitsuba06 : Dialect::Mitsuba3; }
+
+bool writes_over_a_reference(const OutputSink& scene, const std::vector<std::unique_ptr<OutputSink>>& files,
+                              const std::set<std::string>& referenced, std::string& err) {
+  auto over = [&](const OutputSink& f) {
+    if (f.path().empty() || f.path() == "-") return false;
+    std::error_code ec;
+    const fs::path real = fs::weakly_canonical(fs::absolute(f.path(), ec), ec);
+    if (ec || !referenced.count(real.string())) return false;
+    err = fmt::format("\"{}\" is a file the input refers to; refusing to write over it (give -o another name or folder)", f.path());
+    return true;
+  };
+  if (over(scene)) return true;
+  for (const auto& f : files)
+    if (over(*f)) return true;
+  return false;
+}
 
 bool is_an_input(const SourceManager& sm, const fs::path& p) {
   std::error_code ec;

@@ -3,6 +3,7 @@
 #pragma once
 #include <filesystem>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,10 @@ bool write_mesh_assets(const Scene& scene, const std::filesystem::path& out_dir,
 
 // The file of `sm` that `p` is, if any (an output must never overwrite an input).
 bool is_an_input(const SourceManager& sm, const std::filesystem::path& p);
+// Whether the scene or a file beside it would be written over a file the input refers to
+// (Scene::referenced_files, collected over every window); `err` says which.
+bool writes_over_a_reference(const OutputSink& scene, const std::vector<std::unique_ptr<OutputSink>>& files,
+                              const std::set<std::string>& referenced, std::string& err);
 
 // The folder a file is in ("." for a bare name).
 std::filesystem::path folder_of(const std::filesystem::path& file);

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -191,10 +192,14 @@ int Run::whole_scene(bool mitsuba_in) {
     if (!ok) return io_fail(o_.output, err);
     OutputSink out;
     if (!out.open(o_.output.empty() ? "-" : o_.output, err)) return io_fail(o_.output, err);
+    const std::set<std::string> referenced(scene.referenced_files.begin(), scene.referenced_files.end());
+    auto commit = [&] {
+      return !writes_over_a_reference(out, files, referenced, err) && timer_.time("commit", [&] { return commit_together(out, files, err); });
+    };
     if (is_mitsuba_target(o_)) {
       const MitsubaWriteOptions mo = mitsuba_write_options(o_, source_dialect);
       timer_.time("write", [&] { write_mitsuba(scene, out, mo); return 0; });
-      if (!timer_.time("commit", [&] { return commit_together(out, files, err); })) return io_fail(o_.output, err);
+      if (!commit()) return io_fail(o_.output, err);
       return done();
     }
     PbrtWriteOptions wo = pbrt_write_options(o_, source_dialect);
@@ -228,7 +233,7 @@ int Run::whole_scene(bool mitsuba_in) {
     }
     timer_.time("write", [&] { write_pbrt(scene, out, wo); return 0; });
     if (!include_error.empty()) return io_fail(o_.output, include_error);
-    if (!timer_.time("commit", [&] { return commit_together(out, files, err); })) return io_fail(o_.output, err);
+    if (!commit()) return io_fail(o_.output, err);
   }
   return done();
 }

@@ -116,6 +116,7 @@ void StreamedConversion::convert(Scene& w) {
       a.release();
     };
   passes_->run(ctx, timer);
+  referenced_.insert(w.referenced_files.begin(), w.referenced_files.end());
   if (merged_) {
     timer.time("merge-windows", [&] {
       merge_.add(w);
@@ -181,6 +182,7 @@ bool StreamedConversion::finish(Scene& last, std::string& error) {
   } else if (!timer_.time("write", [&] { return writer_->finish(error); })) {
     return false;
   }
+  if (writes_over_a_reference(out_, files_, referenced_, error)) return false;
   return timer_.time("commit", [&] { return commit_together(out_, files_, error); });
 }
 

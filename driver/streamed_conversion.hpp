@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
@@ -86,6 +87,7 @@ class StreamedConversion final : public pbrt::WindowSink {
   OutputSink body_;  // LuxRender: the world, until its header is known
   std::optional<PbrtStreamWriter> writer_;
   std::vector<std::unique_ptr<OutputSink>> files_;  // meshes and assets
+  std::set<std::string> referenced_;  // the files every window names (Scene::referenced_files)
   std::string error_;
   Dialect source_ = Dialect::PbrtV3;
   size_t windows_ = 0;

@@ -158,6 +158,10 @@ struct Scene {
   std::vector<Instance> instances;
   std::vector<EntityRef> order;
   std::vector<MeshAsset> mesh_assets;
+  // Every file the input names (images, meshes, IES profiles), resolved as its renderer
+  // resolves it, absolute and with links resolved: noted before any pass renames one, so
+  // that no file of the output is written over one (passes/plan_assets).
+  std::vector<std::string> referenced_files;
   // Files the scene references that the asset plan copies next to the output (issue #5):
   // `from` as found, `to` relative to the output scene's folder (what the scene now says).
   struct AssetCopy {

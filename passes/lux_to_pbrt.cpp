@@ -65,7 +65,7 @@ double luminance(const Param* p) {
 
 class Converter {
  public:
-  Converter(Scene& s, DiagnosticEngine& d, const Glass2Indices* known) : s_(s), d_(d), glass2_(known) {}
+  Converter(Scene& s, DiagnosticEngine& d, const Glass2Indices* known) : glass2_(known), s_(s), d_(d) {}
   void run();
 
  private:

@@ -57,6 +57,20 @@ fs::path absolute_folder(const fs::path& dir) {
   return p;
 }
 
+// The file a name means to the source renderer: search paths first (Mitsuba's <path>,
+// LuxRender's SearchPath), then the referring file's folder (Mitsuba) or the input's.
+fs::path resolve_reference(const Scene& s, const AssetPlanOptions& o, const fs::path& in_dir, const std::string& written,
+                           SourceLoc loc) {
+  std::error_code ec;
+  const fs::path w(written);
+  if (w.is_absolute()) return w.lexically_normal();
+  for (const std::string& dir : s.search_paths)
+    if (fs::is_regular_file(fs::path(dir) / w, ec)) return fs::absolute(fs::path(dir) / w, ec).lexically_normal();
+  fs::path base = in_dir;
+  if (o.per_file_folders && o.sources && loc.valid()) base = absolute_folder(fs::path(o.sources->entry(loc.file).path).parent_path());
+  return (base / w).lexically_normal();
+}
+
 bool linear_gamma(float g) { return g == 0 || g == 1; }
 
 // Whether two readers see the same values in a file: 8-bit values by the same curve; float
@@ -78,6 +92,21 @@ struct AssetPlanner::State {
   bool refused = false;                        // the same-folder error was given
 };
 
+void note_referenced_files(PassContext& ctx, const AssetPlanOptions& o) {
+  Scene& s = ctx.scene;
+  const fs::path in_dir = absolute_folder(o.input_dir);
+  std::set<std::string> seen;
+  for_each_plugin(s, [&](PluginCategory c, Plugin& p, const Material*) {
+    for (const Param& q : p.params.items()) {
+      if (!names_an_input_file(c, q)) continue;
+      std::error_code ec;
+      const fs::path from = resolve_reference(s, o, in_dir, q.strings[0], q.loc);
+      const fs::path real = fs::weakly_canonical(from, ec);
+      if (seen.insert((ec ? from : real).string()).second) s.referenced_files.push_back((ec ? from : real).string());
+    }
+  });
+}
+
 AssetPlanner::AssetPlanner(AssetPlanOptions o) : o_(std::move(o)), st_(std::make_unique<State>()) {}
 AssetPlanner::~AssetPlanner() = default;
 
@@ -92,17 +121,7 @@ void AssetPlanner::run(PassContext& ctx) {
   std::set<std::string_view> generated;  // meshes the passes write next to the output
   for (const MeshAsset& m : s.mesh_assets) generated.insert(m.path);
   auto is_generated = [&](const std::string& f) { return generated.count(f) > 0; };
-  // The file a name means to the source renderer: search paths first (Mitsuba's <path>,
-  // LuxRender's SearchPath), then the referring file's folder (Mitsuba) or the input's.
-  auto resolve = [&](const std::string& written, SourceLoc loc) {
-    const fs::path w(written);
-    if (w.is_absolute()) return w.lexically_normal();
-    for (const std::string& dir : s.search_paths)
-      if (fs::is_regular_file(fs::path(dir) / w, ec)) return fs::absolute(fs::path(dir) / w, ec).lexically_normal();
-    fs::path base = in_dir;
-    if (o_.per_file_folders && o_.sources && loc.valid()) base = absolute_folder(fs::path(o_.sources->entry(loc.file).path).parent_path());
-    return (base / w).lexically_normal();
-  };
+  auto resolve = [&](const std::string& written, SourceLoc loc) { return resolve_reference(s, o_, in_dir, written, loc); };
   // The name a new file gets next to the output: its place under the input's folder when
   // it lies there, else assets/; `stem_suffix` and `ext` describe a converted file.
   auto place = [&](const fs::path& from, const std::string& key, const std::string& stem_suffix, const std::string& ext) {

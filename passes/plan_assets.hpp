@@ -51,6 +51,11 @@ struct AssetPlanOptions {
 // bitmap.cpp, LuxRender's FreeImage reader).
 bool target_reads_image(Dialect target, ImageFormat f);
 
+// Notes in Scene::referenced_files every file the scene names, before any pass renames one
+// (the driver refuses to write an output file over one: a mesh written as
+// <output>-meshes/mesh_00000.ply could be a file the input refers to).
+void note_referenced_files(PassContext& ctx, const AssetPlanOptions& o);
+
 // Keeps its decisions across the windows of a streamed conversion: a file is planned once.
 class AssetPlanner {
  public:

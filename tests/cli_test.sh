@@ -132,6 +132,22 @@ if [ "$(id -u)" -eq 0 ] && su nobody -s /bin/sh -c "test -x '$scenec'" 2>/dev/nu
 else
   echo "cli: not root (or nobody cannot run scenec): an unreadable input folder not tested"
 fi
+# A file beside the output may not be written over a file the input refers to: here the
+# input names s-meshes/mesh_00000.ply, where -o s.pbrt puts its first generated mesh (it
+# was overwritten, and both shapes then named the new mesh). Re-running a conversion over
+# its own earlier output is still allowed.
+mkdir -p "$tmp/ref"
+printf 'WorldBegin\nShape "trianglemesh" "integer indices" [0 1 2] "point3 P" [0 0 0 1 0 0 0 1 0]\n' >"$tmp/ref/m.pbrt"
+check ref-first 0 "$scenec" "$tmp/ref/m.pbrt" --to pbrt-v4 --mesh-format=ply --ply-min-triangles 1 -q -o "$tmp/ref/s.pbrt"
+check ref-rerun 0 "$scenec" "$tmp/ref/m.pbrt" --to pbrt-v4 --mesh-format=ply --ply-min-triangles 1 -q -o "$tmp/ref/s.pbrt"
+cp "$tmp/ref/s-meshes/mesh_00000.ply" "$tmp/ref/keep.ply"
+printf 'WorldBegin\nShape "plymesh" "string filename" "s-meshes/mesh_00000.ply"\nShape "trianglemesh" "integer indices" [0 1 2] "point3 P" [0 0 0 1 0 0 0 2 0]\n' >"$tmp/ref/two.pbrt"
+for args in "--to pbrt-v4 --mesh-format=ply -o $tmp/ref/s.pbrt" "--to pbrt-v4 --mesh-format=ply --stream-window 1 -o $tmp/ref/s.pbrt" "--to mitsuba-3 -o $tmp/ref/s.xml"; do
+  # shellcheck disable=SC2086
+  check "ref-over-input $args" 3 "$scenec" "$tmp/ref/two.pbrt" --ply-min-triangles 1 $args
+  contains "ref-over-input $args" "s-meshes/mesh_00000.ply\" is a file the input refers to; refusing to write over it"
+  cmp -s "$tmp/ref/keep.ply" "$tmp/ref/s-meshes/mesh_00000.ply" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: $args overwrote the input's mesh"; }
+done
 check output-folder 3 "$scenec" "$scene" --to pbrt-v4 -o "$tmp"
 contains output-folder "it is a folder"
 check output-empty 2 "$scenec" "$scene" --to pbrt-v4 -o ""
