@@ -3,6 +3,7 @@
 #include <bit>
 #include <cctype>
 #include <charconv>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -222,12 +223,63 @@ bool jpeg_huffman_tables_ok(std::string_view b) {
   return true;
 }
 
-// What may reach stb_image (decoding, or reading a header): only the formats we read, and
-// no JPEG whose Huffman tables it would overrun.
-bool stb_may_read(std::string_view b, ImageFormat f, std::string& err) {
+// Radiance HDR: Debian's stb (2022-09) loops forever on a run-length-encoded scanline with a
+// dump of length zero (stbi__hdr_load), which is also what it reads past the end of a
+// truncated file: zeros (a file cut elsewhere decodes with black pixels). Walks the
+// scanlines as stb does and refuses both; whatever else stb would refuse, or read without
+// run-length encoding (bounded), is left to it.
+bool hdr_runs_ok(std::string_view b) {
+  auto at = [&](size_t i) -> unsigned { return i < b.size() ? static_cast<unsigned char>(b[i]) : 0u; };
+  size_t p = 0;
+  auto line = [&] {  // stb's stbi__hdr_gettoken: up to a newline (its 1024-byte cut aside)
+    const size_t from = p;
+    while (p < b.size() && b[p] != '\n') ++p;
+    std::string l(b.substr(from, p - from));
+    if (p < b.size()) ++p;
+    return l;
+  };
+  line();  // the signature (#?RADIANCE or #?RGBE)
+  while (p < b.size() && !line().empty()) {}  // header lines, up to an empty one
+  const std::string res = line();  // "-Y height +X width", the only layout stb reads
+  if (res.rfind("-Y ", 0) != 0) return true;
+  char* end = nullptr;
+  const long height = std::strtol(res.c_str() + 3, &end, 10);
+  while (*end == ' ') ++end;
+  if (std::strncmp(end, "+X ", 3) != 0) return true;
+  const long width = std::strtol(end + 3, nullptr, 10);
+  if (width < 8 || width >= 32768) return true;  // stb reads such an image flat
+  for (long j = 0; j < height; ++j) {
+    const unsigned c1 = at(p), c2 = at(p + 1), len = at(p + 2);
+    p += 3;
+    if (c1 != 2 || c2 != 2 || (len & 0x80)) return true;  // the rest is read flat (also past the end)
+    if (long(len << 8 | at(p++)) != width) return true;    // stb refuses it
+    for (int k = 0; k < 4; ++k)
+      for (long i = 0; i < width;) {
+        unsigned count = at(p++);
+        if (count > 128) {  // a run: one value
+          count -= 128;
+          ++p;
+        } else if (count == 0) {
+          return false;
+        } else {  // a dump: `count` values
+          p += count;
+        }
+        if (long(count) > width - i) return true;  // stb refuses it
+        i += count;
+      }
+    if (p > b.size()) return false;  // truncated: stb would fill the rest with zeros
+  }
+  return true;
+}
+
+// What may reach stb_image: only the formats we read, no JPEG whose Huffman tables it would
+// overrun, and (when decoding: `whole` is the whole file) no HDR it would never finish.
+bool stb_may_read(std::string_view b, ImageFormat f, bool whole, std::string& err) {
   if (f == ImageFormat::Unknown) return (err = "is not an image scenec reads (OpenEXR, PFM, PNG, JPEG, TGA, BMP, Radiance HDR)", false);
   if (f == ImageFormat::Jpeg && !jpeg_huffman_tables_ok(b))
     return (err = "is not a valid JPEG file (a Huffman table of more than 256 codes)", false);
+  if (f == ImageFormat::Hdr && whole && !hdr_runs_ok(b))
+    return (err = "is not a valid Radiance HDR file (a run-length-encoded scanline ends early, or has a dump of length 0)", false);
   return true;
 }
 
@@ -275,7 +327,7 @@ bool decode_image(std::string_view bytes, std::string_view name, Image& out, std
   if (format) *format = f;
   bool ok = f == ImageFormat::Exr   ? decode_exr(bytes, out, err)
             : f == ImageFormat::Pfm ? decode_pfm(bytes, out, err)
-                                    : stb_may_read(bytes, f, err) && decode_stb(bytes, out, err);
+                                    : stb_may_read(bytes, f, /*whole=*/true, err) && decode_stb(bytes, out, err);
   if (!ok) err = fmt::format("{} {}", name, err);
   return ok;
 }
@@ -314,7 +366,7 @@ bool read_image_info(const std::string& path, ImageInfo& info, std::string& err)
     info.precision = Image::Precision::Float;
   } else {
     const auto* data = reinterpret_cast<const stbi_uc*>(head.data());
-    if (!stb_may_read(head, info.format, err)) return (err = path + " " + err, false);
+    if (!stb_may_read(head, info.format, /*whole=*/false, err)) return (err = path + " " + err, false);
     if (!stbi_info_from_memory(data, int(head.size()), &info.width, &info.height, &info.channels))
       return (err = fmt::format("{} is not an image scenec reads ({})", path, stbi_failure_reason()), false);
     info.precision = stbi_is_hdr_from_memory(data, int(head.size()))       ? Image::Precision::Float

@@ -8,10 +8,14 @@
 #include <filesystem>
 #include <fstream>
 
+#include <fmt/format.h>
+#include <unistd.h>
+
 #include "backend/image/image_writer.hpp"
 #include "frontend/image/image_reader.hpp"
 
 using namespace scenec;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -162,6 +166,25 @@ TEST_CASE("broken image files are errors with the file's name") {
   CHECK_FALSE(decode_image("PF\n100000000 100000000\n-1\n", "huge.pfm", out, err));
   CHECK(err.find("more than") != std::string::npos);
   CHECK_FALSE(decode_image("PF\n-3 4\n-1\n", "neg.pfm", out, err));
+}
+
+TEST_CASE("a truncated run-length-encoded HDR is an error, not a hang (stb reads zeros past the end)") {
+  const Image in = pattern(16, 8, 3, Image::Encoding::Linear, Image::Precision::Float);
+  std::string bytes, err;
+  REQUIRE(encode_image(in, ImageFormat::Hdr, bytes, err));  // stb_image_write: RLE at 16 wide
+  Image out;
+  REQUIRE_MESSAGE(decode_image(bytes, "whole.hdr", out, err), err);
+  for (size_t cut : {size_t(1), size_t(7), bytes.size() / 2}) {
+    CHECK_FALSE(decode_image(std::string_view(bytes).substr(0, bytes.size() - cut), "cut.hdr", out, err));
+    CHECK_MESSAGE(err.find("cut.hdr ") == 0, err);  // ours, or stb's own refusal
+  }
+  // Its header still reads (an asset plan reads headers only): only decoding walks the runs.
+  const fs::path cut = fs::temp_directory_path() / fmt::format("scenec-cut-{}.hdr", ::getpid());
+  std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  ImageInfo info;
+  CHECK_MESSAGE(read_image_info(cut.string(), info, err), err);
+  CHECK(info.width == 16);
+  fs::remove(cut);
 }
 
 TEST_CASE("header-only reads match the decoded image") {
