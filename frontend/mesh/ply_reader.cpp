@@ -153,10 +153,14 @@ bool read_ply_text(std::string_view bytes, PlyMesh& out, std::string& error) {
         if (p.list) {
           double cnt;
           if (!in.read(p.count_type, cnt)) { error = fmt::format("truncated at {} {}", e.name, k); return false; }
+          // Values read as double: a count or index out of int's range (a float property, a
+          // 2.27e9 count) would be undefined behaviour to convert (fuzzing, UBSan).
+          if (!(cnt >= 0 && cnt <= double(bytes.size()))) { error = fmt::format("{} {}: a list of {} values in a {}-byte file", e.name, k, cnt, bytes.size()); return false; }
           std::vector<int32_t> poly;
-          for (int i = 0; i < int(cnt); ++i) {
+          for (size_t i = 0; i < size_t(cnt); ++i) {
             double v;
             if (!in.read(p.type, v)) { error = fmt::format("truncated at {} {}", e.name, k); return false; }
+            if (!(v >= double(INT32_MIN) && v <= double(INT32_MAX))) { error = fmt::format("{} {}: list value {} is out of range", e.name, k, v); return false; }
             poly.push_back(int32_t(v));
           }
           if (face && (p.name == "vertex_indices" || p.name == "vertex_index"))

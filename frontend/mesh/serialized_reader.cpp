@@ -2,7 +2,9 @@
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <cstring>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -46,6 +48,22 @@ class Inflater {
   bool ok_ = false;
 };
 
+// Reads n values of type T into dst, growing it as the data arrives: the counts come from
+// the file, and 34 bytes claimed two billion vertices (fuzzing: 18 GB allocated, then
+// std::bad_alloc). zlib expands at most about 1000:1, so memory stays bounded by the file.
+template <class T>
+bool read_values(Inflater& z, std::vector<T>& dst, size_t n) {
+  constexpr size_t kStep = size_t(1) << 20;
+  dst.clear();
+  for (size_t done = 0; done < n;) {
+    const size_t k = std::min(kStep, n - done);
+    dst.resize(done + k);
+    if (!z.read(dst.data() + done, k * sizeof(T))) return false;
+    done += k;
+  }
+  return true;
+}
+
 }  // namespace
 
 bool read_serialized_bytes(std::string_view b, int shape_index, PlyMesh& out, std::string& error) {
@@ -81,10 +99,10 @@ bool read_serialized_bytes(std::string_view b, int shape_index, PlyMesh& out, st
   if (nv >= limit || nf >= limit / 3) return fail(fmt::format("{} vertices / {} triangles is beyond the supported size", nv, nf));
   const bool dbl = flags & 0x2000;
   auto floats = [&](std::vector<float>& dst, size_t n) {
+    if (!dbl) return read_values(z, dst, n);
+    std::vector<double> tmp;
+    if (!read_values(z, tmp, n)) return false;
     dst.resize(n);
-    if (!dbl) return z.read(dst.data(), n * 4);
-    std::vector<double> tmp(n);
-    if (!z.read(tmp.data(), n * 8)) return false;
     for (size_t i = 0; i < n; ++i) dst[i] = float(tmp[i]);
     return true;
   };
@@ -94,8 +112,7 @@ bool read_serialized_bytes(std::string_view b, int shape_index, PlyMesh& out, st
   std::vector<float> colors;
   if ((flags & 0x0008) && !floats(colors, nv * 3)) return fail("truncated vertex colors");
   if (flags & 0x0010) out.N.clear();  // face normals
-  out.indices.resize(nf * 3);
-  if (!z.read(out.indices.data(), nf * 3 * 4)) return fail("truncated triangles");
+  if (!read_values(z, out.indices, nf * 3)) return fail("truncated triangles");
   for (int32_t i : out.indices)
     if (i < 0 || uint64_t(i) >= nv) return fail(fmt::format("triangle index {} out of range ({} vertices)", i, nv));
   return true;

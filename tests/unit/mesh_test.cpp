@@ -1,7 +1,10 @@
 // Inline meshes to binary PLY (--mesh-format=ply) and back through our PLY reader.
 #include <doctest/doctest.h>
 
+#include <cstring>
 #include <filesystem>
+
+#include <zlib.h>
 
 #include "backend/mesh/ply_writer.hpp"
 #include "frontend/mesh/obj_reader.hpp"
@@ -77,6 +80,31 @@ TEST_CASE("the PLY reader: ascii, big-endian, quads fanned, bad files refused") 
   PlyMesh d;
   CHECK_FALSE(read_ply_text("ply\nformat binary_little_endian 1.0\nelement vertex 99999999\nproperty float x\nend_header\n", d, err));
   CHECK_FALSE(read_ply_text("not a ply", d, err));
+  // Lists read as doubles: a count or an index past int's range is an error, not undefined
+  // behaviour (fuzzing, UBSan: a count of 2.27e9 was converted to int).
+  const std::string head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nelement face 1\n";
+  PlyMesh e;
+  CHECK_FALSE(read_ply_text(head + "property list uint int vertex_indices\nend_header\n0\n0\n0\n3000000000 0 1 2\n", e, err));
+  CHECK(err == "face 0: a list of 3000000000 values in a 142-byte file");
+  CHECK_FALSE(read_ply_text(head + "property list uchar float vertex_indices\nend_header\n0\n0\n0\n3 0 1 1e10\n", e, err));
+  CHECK(err == "face 0: list value 10000000000 is out of range");
+}
+
+TEST_CASE(".serialized: counts the data does not hold are refused without allocating them") {
+  // Two billion vertices claimed in a few bytes (fuzzing: 18 GB allocated, then bad_alloc).
+  std::string raw(4 + 8 + 8, '\0');
+  const uint64_t nv = (uint64_t(1) << 31) - 1, nf = 1;
+  std::memcpy(raw.data() + 4, &nv, 8);
+  std::memcpy(raw.data() + 12, &nf, 8);
+  std::string z(compressBound(uLong(raw.size())), '\0');
+  uLongf zn = uLongf(z.size());
+  REQUIRE(compress(reinterpret_cast<Bytef*>(z.data()), &zn, reinterpret_cast<const Bytef*>(raw.data()), uLong(raw.size())) == Z_OK);
+  const std::string file = std::string("\x1c\x04\x03\x00", 4) + z.substr(0, zn);
+  PlyMesh m;
+  std::string err;
+  CHECK_FALSE(read_serialized_bytes(file, 0, m, err));
+  CHECK(err == "truncated vertex positions");
+  CHECK(m.P.capacity() <= (size_t(1) << 21));  // one step of the reader, not 6.4 billion floats
 }
 
 TEST_CASE("OBJ: polygons fanned, corners deduplicated, negative indices, located errors") {
