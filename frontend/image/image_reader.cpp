@@ -158,7 +158,52 @@ bool pick_exr_channels(const Imf::Header& header, ExrChannels& c, std::string& e
   return true;
 }
 
+// OpenEXR allocates what a header claims before reading it: a string attribute's value as
+// its size field says (a 932-byte file took 1.9 GB: fuzzing), and its line and tile buffers
+// from the data window and tile size. Every attribute's size is checked against the file's
+// (`file_size`: `b` may be its first bytes only) before OpenEXR opens it, and OpenEXR's own
+// limits bound the rest, far above any real scene's maps (16k environment maps; tiles of 32
+// to 256 pixels).
+bool exr_attributes_fit(std::string_view b, size_t file_size, std::string& err) {
+  size_t p = 8;  // magic number and version field
+  const bool multipart = b.size() > 5 && (static_cast<unsigned char>(b[5]) & 0x10);
+  auto string_at = [&](std::string_view& out) {  // a null-terminated name
+    const size_t end = b.find('\0', p);
+    if (end == std::string_view::npos) return false;
+    out = b.substr(p, end - p);
+    p = end + 1;
+    return true;
+  };
+  for (;;) {  // headers (one, or a multi-part file's, up to an empty one)
+    std::string_view name, type;
+    if (!string_at(name)) return true;  // past what we have: OpenEXR reports the rest
+    if (name.empty()) return true;
+    while (!name.empty()) {  // the attributes of one header
+      if (!string_at(type) || p + 4 > b.size()) return true;
+      int32_t size;
+      std::memcpy(&size, b.data() + p, 4);
+      p += 4;
+      if (size < 0 || size_t(size) > file_size - std::min(file_size, p))
+        return (err = fmt::format("is not a readable OpenEXR file (attribute \"{}\" claims {} bytes in a {}-byte file)", name, size, file_size), false);
+      p += size_t(size);
+      if (!string_at(name)) return true;
+    }
+    if (!multipart) return true;
+  }
+}
+
+void limit_openexr_sizes() {
+  static const bool once = [] {
+    Imf::Header::setMaxImageSize(65536, 65536);
+    Imf::Header::setMaxTileSize(2048, 2048);
+    return true;
+  }();
+  (void)once;
+}
+
 bool decode_exr(std::string_view b, Image& out, std::string& err) {
+  if (!exr_attributes_fit(b, b.size(), err)) return false;
+  limit_openexr_sizes();
   try {
     Imf::StdISStream stream;
     stream.str(std::string(b));
@@ -345,6 +390,10 @@ bool read_image_info(const std::string& path, ImageInfo& info, std::string& err)
   info = ImageInfo{};
   info.format = sniff(head);
   if (info.format == ImageFormat::Exr) {
+    std::error_code ec;
+    const auto file_size = std::filesystem::file_size(path, ec);
+    if (!ec && !exr_attributes_fit(head, size_t(file_size), err)) return (err = path + " " + err, false);
+    limit_openexr_sizes();
     try {
       Imf::InputFile file(path.c_str());
       const Imath::Box2i dw = file.header().dataWindow();

@@ -168,6 +168,28 @@ TEST_CASE("broken image files are errors with the file's name") {
   CHECK_FALSE(decode_image("PF\n-3 4\n-1\n", "neg.pfm", out, err));
 }
 
+TEST_CASE("an OpenEXR attribute that claims more bytes than the file holds is refused before OpenEXR allocates it") {
+  const Image in = pattern(4, 4, 3, Image::Encoding::Linear, Image::Precision::Half);
+  std::string bytes, err;
+  REQUIRE(encode_image(in, ImageFormat::Exr, bytes, err));
+  // OpenEXR 3.1 sized a string attribute's value by its size field (fuzzing: 1.9 GB for a
+  // 932-byte file). An extra attribute first in the header claims 2e9 bytes.
+  std::string claim = std::string("x\0string\0", 9) + std::string(4, '\0');
+  const int32_t size = 2000000000;
+  std::memcpy(claim.data() + 9, &size, 4);
+  const std::string bad = bytes.substr(0, 8) + claim + bytes.substr(8);
+  Image out;
+  CHECK_FALSE(decode_image(bad, "claims.exr", out, err));
+  CHECK(err == "claims.exr is not a readable OpenEXR file (attribute \"x\" claims 2000000000 bytes in a " + std::to_string(bad.size()) + "-byte file)");
+  const fs::path f = fs::temp_directory_path() / fmt::format("scenec-claims-{}.exr", ::getpid());
+  std::ofstream(f, std::ios::binary) << bad;
+  ImageInfo info;
+  CHECK_FALSE(read_image_info(f.string(), info, err));
+  CHECK(err.find("claims 2000000000 bytes") != std::string::npos);
+  fs::remove(f);
+  CHECK(decode_image(bytes, "fine.exr", out, err));
+}
+
 TEST_CASE("a truncated run-length-encoded HDR is an error, not a hang (stb reads zeros past the end)") {
   const Image in = pattern(16, 8, 3, Image::Encoding::Linear, Image::Precision::Float);
   std::string bytes, err;
