@@ -40,8 +40,10 @@ for t in "${targets[@]}"; do
   log="$b/fuzz-$t.log"
   # Images: inputs up to 4 KB. A header may claim up to 4096 values per byte of file (what
   # compression allows), and zero-filling those for 64 KB inputs held the rate at 430/s.
+  # stream: 8 KB (each input is three conversions written to files: 87/s at 64 KB, 136/s at 8).
   max_len=65536
   [ "$t" = image ] && max_len=4096
+  [ "$t" = stream ] && max_len=8192
   "$b/tests/fuzz_$t" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -max_len="$max_len" -print_final_stats=1 \
     -artifact_prefix="$top/tests/fuzz/regressions/$t/" "$work" "$seeds" "$top/tests/fuzz/regressions/$t" >"$log" 2>&1 || true
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1 || true)
