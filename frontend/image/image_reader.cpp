@@ -192,18 +192,18 @@ bool exr_attributes_fit(std::string_view b, size_t file_size, std::string& err) 
   }
 }
 
-void limit_openexr_sizes() {
-  static const bool once = [] {
+// What may reach OpenEXR (decoding, or reading a header), as stb_may_read for stb_image.
+bool exr_may_open(std::string_view b, size_t file_size, std::string& err) {
+  static const bool limited = [] {
     Imf::Header::setMaxImageSize(65536, 65536);
     Imf::Header::setMaxTileSize(2048, 2048);
     return true;
   }();
-  (void)once;
+  return limited && exr_attributes_fit(b, file_size, err);
 }
 
 bool decode_exr(std::string_view b, Image& out, std::string& err) {
-  if (!exr_attributes_fit(b, b.size(), err)) return false;
-  limit_openexr_sizes();
+  if (!exr_may_open(b, b.size(), err)) return false;
   try {
     Imf::StdISStream stream;
     stream.str(std::string(b));
@@ -392,8 +392,7 @@ bool read_image_info(const std::string& path, ImageInfo& info, std::string& err)
   if (info.format == ImageFormat::Exr) {
     std::error_code ec;
     const auto file_size = std::filesystem::file_size(path, ec);
-    if (!ec && !exr_attributes_fit(head, size_t(file_size), err)) return (err = path + " " + err, false);
-    limit_openexr_sizes();
+    if (!exr_may_open(head, ec ? head.size() : size_t(file_size), err)) return (err = path + " " + err, false);
     try {
       Imf::InputFile file(path.c_str());
       const Imath::Box2i dw = file.header().dataWindow();
