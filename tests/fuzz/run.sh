@@ -11,7 +11,7 @@ top=$(cd "$(dirname "$0")/../.." && pwd)
 secs=${1:-300}
 shift || true
 missing=""
-for p in clang libclang-rt-14-dev; do
+for p in clang libclang-rt-14-dev curl ca-certificates; do  # curl: tests/fuzz/build_openexr.sh
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
 done
 if [ -n "$missing" ]; then
