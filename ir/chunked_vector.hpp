@@ -1,8 +1,12 @@
-// A growable array that never moves its elements: fixed-size chunks, appended as needed.
+// A growable array that never moves its elements: chunks, appended as needed.
 // For the scene's big entity lists (100k shapes): a std::vector doubles its capacity and
 // copies everything when it grows, so at that moment it holds twice the list and up to
 // half of it is slack; this holds the list plus at most one partly filled chunk.
+// The first chunks are small and double (16, 16, 32, ... up to 2^ChunkBits elements, then
+// every chunk is that size): a streamed window or a small scene holds a few shapes, and a
+// first chunk of 1024 shapes was a quarter of each streamed window's time (perf, fuzz_stream).
 #pragma once
+#include <bit>
 #include <cstddef>
 #include <iterator>
 #include <vector>
@@ -12,6 +16,25 @@ namespace scenec {
 template <class T, size_t ChunkBits = 10>
 class ChunkedVector {
   static constexpr size_t kChunk = size_t(1) << ChunkBits;
+  static constexpr size_t kFirstBits = ChunkBits < 4 ? ChunkBits : 4;
+  static constexpr size_t kFirst = size_t(1) << kFirstBits;
+  // Chunks before the first full-size one: [0, kFirst), then [2^b, 2^(b+1)) for each b
+  // from kFirstBits to ChunkBits - 1.
+  static constexpr size_t kSmall = ChunkBits - kFirstBits + 1;
+
+  static size_t capacity_of(size_t chunk) {
+    if (chunk == 0) return kFirst;
+    return chunk < kSmall ? size_t(1) << (chunk + kFirstBits - 1) : kChunk;
+  }
+  struct Place {
+    size_t chunk, offset;
+  };
+  static Place place(size_t i) {
+    if (i >= kChunk) return {kSmall + (i >> ChunkBits) - 1, i & (kChunk - 1)};
+    if (i < kFirst) return {0, i};
+    const size_t b = size_t(std::bit_width(i)) - 1;  // i is in [2^b, 2^(b+1))
+    return {b - kFirstBits + 1, i - (size_t(1) << b)};
+  }
 
  public:
   template <bool Const>
@@ -52,8 +75,14 @@ class ChunkedVector {
 
   size_t size() const { return size_; }
   bool empty() const { return size_ == 0; }
-  T& operator[](size_t i) { return chunks_[i >> ChunkBits][i & (kChunk - 1)]; }
-  const T& operator[](size_t i) const { return chunks_[i >> ChunkBits][i & (kChunk - 1)]; }
+  T& operator[](size_t i) {
+    const Place p = place(i);
+    return chunks_[p.chunk][p.offset];
+  }
+  const T& operator[](size_t i) const {
+    const Place p = place(i);
+    return chunks_[p.chunk][p.offset];
+  }
   T& back() { return (*this)[size_ - 1]; }
   const T& back() const { return (*this)[size_ - 1]; }
   iterator begin() { return {this, 0}; }
@@ -62,9 +91,9 @@ class ChunkedVector {
   const_iterator end() const { return {this, size_}; }
 
   void push_back(T v) {
-    if (chunks_.empty() || chunks_.back().size() == kChunk) {
+    if (chunks_.empty() || chunks_.back().size() == capacity_of(chunks_.size() - 1)) {
       chunks_.emplace_back();
-      chunks_.back().reserve(kChunk);  // never reallocated again: elements stay put
+      chunks_.back().reserve(capacity_of(chunks_.size() - 1));  // never reallocated again: elements stay put
     }
     chunks_.back().push_back(std::move(v));
     ++size_;

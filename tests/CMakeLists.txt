@@ -30,6 +30,7 @@ add_executable(scenec_tests
   unit/envmap_test.cpp
   unit/diff_test.cpp
   unit/joining_thread_test.cpp
+  unit/chunked_vector_test.cpp
 )
 target_link_libraries(scenec_tests PRIVATE scenec_test_support doctest::doctest)
 scenec_precompile(scenec_tests)
