@@ -31,7 +31,7 @@ option(SCENEC_FUZZ "Build the libFuzzer targets (clang) with AddressSanitizer an
 if(SCENEC_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
-  add_compile_definitions(SCENEC_FREE_AT_EXIT)
+  add_compile_definitions(SCENEC_FREE_AT_EXIT FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 

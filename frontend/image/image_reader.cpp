@@ -64,9 +64,17 @@ bool read_bytes(const std::string& path, std::string& bytes, std::string& err, s
 // (PNG, EXR's ZIP) tops out near 1032:1, a flat JPEG at a few hundred pixels per byte, RLE
 // (TGA, HDR) at 128 pixels per run. Beyond 4096 values per byte of file the header lies,
 // and decoding would allocate gigabytes for a few bytes (fuzzing found a 25-byte one).
+// Fuzzing builds (FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION, the macro libFuzzer projects
+// share) allow 64 values per byte: zero-filling up to 4096 per byte of a 4 KB input was
+// most of each image run's time (perf: 60%), and no decoding path needs images that large.
+#ifdef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
+constexpr double kValuesPerByte = 64.0, kValuesFree = double(1 << 16);
+#else
+constexpr double kValuesPerByte = 4096.0, kValuesFree = double(1 << 20);
+#endif
 bool plausible_size(long long w, long long h, int c, size_t file_bytes, std::string& err) {
   const double values = double(w) * double(h) * double(c);
-  if (values > 4096.0 * double(file_bytes) + double(1 << 20))
+  if (values > kValuesPerByte * double(file_bytes) + kValuesFree)
     return (err = fmt::format("claims {}x{} pixels, more than its {} bytes can hold", w, h, file_bytes), false);
   return true;
 }

@@ -30,6 +30,11 @@ if bash "$top/tests/fuzz/build_openexr.sh" "$b/openexr"; then
 fi
 CXX=clang++ cmake -S "$top" -B "$b" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSCENEC_FUZZ=ON "${exr[@]}" >/dev/null
 cmake --build "$b" -j "$(nproc)" >/dev/null
+# A quarantine of 32 MB, not ASan's 256: freed memory is reused sooner instead of fresh pages
+# being faulted in for every allocation (fuzz_stream replays its corpus 1.3x faster). A
+# use after free is still caught unless 32 MB were freed in between, far more than one
+# input's run frees.
+export ASAN_OPTIONS="${ASAN_OPTIONS:-quarantine_size_mb=32}"
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] && mapfile -t targets < <("$b/tests/fuzz_replay" --list | cut -d' ' -f1)
 for t in "${targets[@]}"; do
@@ -39,7 +44,8 @@ for t in "${targets[@]}"; do
   bash "$top/tests/fuzz/seeds.sh" "$b" "$t" "$seeds"
   log="$b/fuzz-$t.log"
   # Images: inputs up to 4 KB. A header may claim up to 4096 values per byte of file (what
-  # compression allows), and zero-filling those for 64 KB inputs held the rate at 430/s.
+  # compression allows), and zero-filling those for 64 KB inputs held the rate at 430/s
+  # (fuzzing builds now allow 64 per byte: frontend/image/image_reader.cpp).
   # stream: 8 KB (each input is three conversions written to files: 87/s at 64 KB, 136/s at 8).
   max_len=65536
   [ "$t" = image ] && max_len=4096
