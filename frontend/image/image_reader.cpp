@@ -284,12 +284,15 @@ bool jpeg_huffman_tables_ok(std::string_view b) {
 bool hdr_runs_ok(std::string_view b) {
   auto at = [&](size_t i) -> unsigned { return i < b.size() ? static_cast<unsigned char>(b[i]) : 0u; };
   size_t p = 0;
-  auto line = [&] {  // stb's stbi__hdr_gettoken: up to a newline (its 1024-byte cut aside)
+  // stb's stbi__hdr_gettoken: up to a newline, kept as a C string of at most 1023 characters,
+  // so a line that starts with a NUL is an empty line to stb (fuzzing found a header ended
+  // that way, whose image we did not check and stb never finished).
+  auto line = [&] {
     const size_t from = p;
     while (p < b.size() && b[p] != '\n') ++p;
-    std::string l(b.substr(from, p - from));
+    std::string l(b.substr(from, std::min<size_t>(p - from, 1023)));
     if (p < b.size()) ++p;
-    return l;
+    return l.substr(0, l.find('\0'));
   };
   line();  // the signature (#?RADIANCE or #?RGBE)
   while (p < b.size() && !line().empty()) {}  // header lines, up to an empty one

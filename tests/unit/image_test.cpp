@@ -209,6 +209,26 @@ TEST_CASE("a truncated run-length-encoded HDR is an error, not a hang (stb reads
   fs::remove(cut);
 }
 
+TEST_CASE("an HDR header ended by a line that starts with NUL is walked as stb reads it") {
+  // stb takes each header line as a C string: "\0junk" is the empty line that ends the
+  // header. We took it for one more header line, never found the resolution, and let a
+  // truncated image through to stb, which then looped for ever (fuzzing found it).
+  const Image in = pattern(16, 8, 3, Image::Encoding::Linear, Image::Precision::Float);
+  std::string bytes, err;
+  REQUIRE(encode_image(in, ImageFormat::Hdr, bytes, err));
+  const size_t end_of_header = bytes.find("\n\n-Y ");
+  REQUIRE(end_of_header != std::string::npos);
+  bytes.replace(end_of_header, 2, std::string("\n\0junk\n", 7));
+  Image out;
+  REQUIRE_MESSAGE(decode_image(bytes, "nul.hdr", out, err), err);  // whole, it decodes
+  CHECK(out.width == 16);
+  for (size_t cut : {size_t(1), size_t(7), size_t(40)}) {
+    CAPTURE(cut);
+    CHECK_FALSE(decode_image(std::string_view(bytes).substr(0, bytes.size() - cut), "nul-cut.hdr", out, err));
+    CHECK_MESSAGE(err.find("nul-cut.hdr ") == 0, err);
+  }
+}
+
 TEST_CASE("header-only reads match the decoded image") {
   const auto dir = std::filesystem::temp_directory_path() / "scenec_image_info";
   std::filesystem::create_directories(dir);
