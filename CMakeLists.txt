@@ -136,6 +136,7 @@ scenec_precompile(scenec_passes)
 add_library(scenec_backend STATIC
   backend/pbrt/pbrt_writer.cpp
   backend/output_sink.cpp
+  backend/output_folders.cpp
   backend/mesh/ply_writer.cpp
   backend/mitsuba/mitsuba_writer.cpp
   backend/image/image_writer.cpp

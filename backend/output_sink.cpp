@@ -1,5 +1,7 @@
 #include "backend/output_sink.hpp"
 
+#include "backend/output_folders.hpp"
+
 #include <unistd.h>
 
 #include <cerrno>
@@ -27,10 +29,9 @@ bool OutputSink::open(const std::string& path, std::string& error) {
     error = std::filesystem::is_directory(st) ? "it is a folder" : "it is not a regular file (for standard output write -, to check without writing use --lint)";
     return false;
   }
-  // The output's folder is made if it is missing (as for the files written beside it).
-  if (const auto dir = std::filesystem::path(path).parent_path(); !dir.empty()) {
-    std::filesystem::create_directories(dir, ec);
-  }
+  // The output's folder is made if it is missing, as for every file written beside it (and
+  // noted: a run that fails removes the folders it made).
+  if (const auto dir = std::filesystem::path(path).parent_path(); !dir.empty()) make_output_folder(dir, ec);
   tmp_path_ = path + ".scenec-tmp-" + std::to_string(::getpid());
   file_ = std::fopen(tmp_path_.c_str(), "wb");
   if (!file_) {

@@ -28,9 +28,7 @@ Image decoded(Image im, float gamma) {
 }
 
 bool publish(const fs::path& to, const std::string& bytes, std::vector<std::unique_ptr<OutputSink>>& files, std::string& err) {
-  std::error_code ec;
-  fs::create_directories(to.parent_path(), ec);
-  auto sink = std::make_unique<OutputSink>();
+  auto sink = std::make_unique<OutputSink>();  // it makes the folder
   if (!sink->open(to.string(), err)) return (err = to.string() + ": " + err, false);
   sink->write(bytes);
   if (!sink->close(err)) return (err = to.string() + ": " + err, false);

@@ -196,9 +196,7 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
 
 bool write_mesh_asset(const MeshAsset& m, const fs::path& out_dir, std::vector<std::unique_ptr<OutputSink>>& files,
                       std::string& err) {
-  std::error_code ec;
   fs::path p = out_dir / m.path;
-  fs::create_directories(p.parent_path(), ec);
   auto sink = std::make_unique<OutputSink>();
   if (!sink->open(p.string(), err)) return (err = p.string() + ": " + err, false);
   write_ply(m, *sink);

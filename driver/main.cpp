@@ -5,6 +5,7 @@
 #include <new>
 #include <iostream>
 
+#include "backend/output_folders.hpp"
 #include "driver/diff_command.hpp"
 #include "driver/options.hpp"
 #include "driver/pipeline.hpp"
@@ -29,15 +30,18 @@ int main(int argc, char** argv) {
   // ends the run with code 5. Caught, it unwinds the stack: the temporary output files are
   // removed as the sinks are destroyed, so nothing is left (uncaught, the program would abort
   // and leave them).
+  int code = 5;
   try {
     if (argc >= 2 && std::strcmp(argv[1], "diff") == 0) return scenec::run_diff(argc - 1, argv + 1);
     scenec::Options opts;
-    if (auto code = scenec::parse_options(argc, argv, opts)) return *code;
-    return scenec::run_pipeline(opts);
+    if (auto usage = scenec::parse_options(argc, argv, opts)) return *usage;
+    code = scenec::run_pipeline(opts);
   } catch (const std::bad_alloc&) {
     std::cerr << "scenec: error: out of memory (no output file is left behind)\n";
   } catch (const std::exception& e) {
     std::cerr << "scenec: internal error: " << e.what() << " (no output file is left behind; please report it, with the input)\n";
   }
-  return 5;
+  // A run that fails publishes no file; the folders it made for them go too.
+  if (code != 0) scenec::remove_empty_output_folders();
+  return code;
 }

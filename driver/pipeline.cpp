@@ -162,7 +162,6 @@ int Run::whole_scene(bool mitsuba_in) {
   pm.run(ctx, timer_);
   if (!mesh_error.empty()) return io_fail(o_.output, mesh_error);
 
-  std::error_code ec;
   if (o_.emit_ir) {
     IrPrintOptions po;
     po.json = *o_.emit_ir == "json";
@@ -219,7 +218,6 @@ int Run::whole_scene(bool mitsuba_in) {
     if (o_.includes == "keep") {
       wo.open_include = [&](const std::string& rel) -> OutputSink* {
         fs::path p = out_path_.parent_path() / rel;
-        fs::create_directories(p.parent_path(), ec);
         if (is_an_input(sm, p)) include_error = p.string() + " is an input of this conversion";
         auto sink = std::make_unique<OutputSink>();
         std::string e;

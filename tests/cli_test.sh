@@ -153,6 +153,20 @@ contains output-folder "it is a folder"
 check output-empty 2 "$scenec" "$scene" --to pbrt-v4 -o ""
 contains output-empty "-o needs a file name"
 [ -z "$(find "$tmp" -name '*scenec-tmp*')" ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: temporary files left"; }
+# A run that fails leaves no folder it made either: streamed, an error in the last window
+# comes after the scene's folder and the meshes' were made. A folder that was there stays.
+{ echo 'WorldBegin'; for i in 1 2 3 4; do echo "Shape \"trianglemesh\" \"point3 P\" [0 0 0 1 0 0 0 1 $i] \"integer indices\" [0 1 2]"; done
+  echo 'NamedMaterial "nowhere"'; } >"$tmp/late.pbrt"
+mkdir -p "$tmp/was-there"
+for out in "$tmp/made/deeper/s.pbrt" "$tmp/was-there/s.pbrt" "$tmp/was-there/made/s.pbrt"; do
+  check "late-error $out" 1 "$scenec" "$tmp/late.pbrt" --to pbrt-v4 --stream-window 1 --mesh-format=ply --ply-min-triangles 1 -q -o "$out"
+done
+[ ! -e "$tmp/made" ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: a failed run left the folders it made:"; find "$tmp/made"; }
+[ -d "$tmp/was-there" ] && [ -z "$(ls -A "$tmp/was-there")" ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: was-there/ is gone or not empty"; }
+head -n -1 "$tmp/late.pbrt" >"$tmp/late-fixed.pbrt"  # the same without the error: its folders stay
+check late-fixed 0 "$scenec" "$tmp/late-fixed.pbrt" --to pbrt-v4 --stream-window 1 --mesh-format=ply --ply-min-triangles 1 -q -o "$tmp/made/deeper/s.pbrt"
+[ -f "$tmp/made/deeper/s.pbrt" ] && [ -f "$tmp/made/deeper/s-meshes/mesh_00000.ply" ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: late-fixed wrote no scene and meshes"; }
+rm -rf "$tmp/made"
 printf 'WorldBegin\nShape "sphere"\nShape "plymesh" "string filename" "C:\\x.ply"\n' >"$tmp/bad.pbrt"
 check syntax 1 "$scenec" "$tmp/bad.pbrt" --to pbrt-v4 -o "$tmp/bad-out.pbrt"
 contains syntax "bad.pbrt:3:38: error: unknown escape sequence"

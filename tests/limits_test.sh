@@ -169,7 +169,8 @@ if [ -z "${ASAN_OPTIONS:-}" ]; then
 fi
 
 # A disk that fills up (a 64 KB tmpfs; needs root and a kernel that lets it mount): exit 3,
-# the file and the reason, and no file left behind, also for the meshes written beside.
+# the file and the reason, and nothing left behind (no file, no folder made for them), also
+# for the meshes written beside.
 mkdir -p full
 if mount -t tmpfs -o size=64k tmpfs full 2>/dev/null; then
   awk 'BEGIN { print "WorldBegin"; printf "Shape \"trianglemesh\" \"point3 P\" ["; for (i = 0; i < 30000; ++i) printf "%d 0 1 ", i
@@ -177,9 +178,9 @@ if mount -t tmpfs -o size=64k tmpfs full 2>/dev/null; then
   for t in pbrt-v4 mitsuba-3 lux; do
     "$scenec" mid.pbrt --to $t -q -o full/out/scene.out >log 2>&1
     got=$?
-    left=$(find full -type f | wc -l)
+    left=$(find full -mindepth 1 | wc -l)
     if [ "$got" -eq 3 ] && grep -qF "No space left on device" log && [ "$left" -eq 0 ]; then pass=$((pass + 1)); else
-      fail=$((fail + 1)); echo "FAIL disk-full $t: exit $got, $left files left:"; head -3 log; fi
+      fail=$((fail + 1)); echo "FAIL disk-full $t: exit $got, $left files and folders left:"; head -3 log; find full; fi
     rm -rf full/out
   done
   umount full
