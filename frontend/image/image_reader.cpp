@@ -339,9 +339,41 @@ bool stb_may_read(std::string_view b, ImageFormat f, bool whole, std::string& er
   return true;
 }
 
+// Debian's stb_image copies a PNG's first IDAT chunk into a buffer it has not allocated yet
+// when that chunk is empty: memcpy to a null pointer (fuzzing, UBSan), which lets a compiler
+// drop stb's later checks of that pointer. An empty IDAT holds nothing, so a copy without the
+// empty ones before the first with data is the same image; true when there were any.
+bool png_without_leading_empty_idat(std::string_view b, std::string& copy) {
+  auto be32 = [&](size_t i) {
+    return uint32_t(uint8_t(b[i])) << 24 | uint32_t(uint8_t(b[i + 1])) << 16 | uint32_t(uint8_t(b[i + 2])) << 8 | uint32_t(uint8_t(b[i + 3]));
+  };
+  std::vector<size_t> empty;  // where the empty IDAT chunks start
+  for (size_t p = 8; p + 12 <= b.size();) {  // length, type, data, CRC
+    const uint32_t len = be32(p);
+    const std::string_view type = b.substr(p + 4, 4);
+    if (len > b.size() - p - 12 || type == "IEND") break;  // stb reports what is wrong
+    if (type == "IDAT") {
+      if (len > 0) break;  // stb has its buffer from here on
+      empty.push_back(p);
+    }
+    p += 12 + len;
+  }
+  if (empty.empty()) return false;
+  copy.clear();
+  size_t from = 0;
+  for (size_t at : empty) {
+    copy.append(b.substr(from, at - from));
+    from = at + 12;
+  }
+  copy.append(b.substr(from));
+  return true;
+}
+
 // --- stb_image: PNG, JPEG, TGA, BMP, Radiance HDR.
 bool decode_stb(std::string_view b, Image& out, std::string& err) {
   if (b.size() > size_t(INT32_MAX)) return (err = "is too large", false);
+  std::string png_copy;
+  if (sniff(b) == ImageFormat::Png && png_without_leading_empty_idat(b, png_copy)) b = png_copy;
   const auto* data = reinterpret_cast<const stbi_uc*>(b.data());
   const int len = int(b.size());
   int w = 0, h = 0, c = 0;

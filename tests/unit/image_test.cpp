@@ -229,6 +229,26 @@ TEST_CASE("an HDR header ended by a line that starts with NUL is walked as stb r
   }
 }
 
+TEST_CASE("a PNG whose first IDAT chunk is empty reads as the same image") {
+  // stb copied the empty chunk to a null pointer (UBSan under the sanitized build; fuzzing).
+  const Image in = pattern(7, 5, 3, Image::Encoding::Srgb, Image::Precision::U8);
+  std::string bytes, err;
+  REQUIRE(encode_image(in, ImageFormat::Png, bytes, err));
+  const size_t idat = bytes.find("IDAT");
+  REQUIRE(idat != std::string::npos);
+  std::string with_empty = bytes;
+  const std::string empty_chunk("\0\0\0\0IDAT\x35\xaf\x06\x1e", 12);  // length 0, type, CRC of "IDAT"
+  with_empty.insert(idat - 4, empty_chunk + empty_chunk);
+  Image a, b;
+  REQUIRE_MESSAGE(decode_image(bytes, "plain.png", a, err), err);
+  REQUIRE_MESSAGE(decode_image(with_empty, "empty-idat.png", b, err), err);
+  CHECK(b.width == 7);
+  CHECK(a.pixels == b.pixels);
+  // A file that is only an empty IDAT is refused, not read through a null pointer.
+  const std::string cut = with_empty.substr(0, idat - 4 + 12);
+  CHECK_FALSE(decode_image(cut, "only-empty-idat.png", b, err));
+}
+
 TEST_CASE("header-only reads match the decoded image") {
   const auto dir = std::filesystem::temp_directory_path() / "scenec_image_info";
   std::filesystem::create_directories(dir);
