@@ -31,8 +31,9 @@ add_executable(scenec_tests
   unit/diff_test.cpp
   unit/joining_thread_test.cpp
   unit/chunked_vector_test.cpp
+  unit/exr_header_test.cpp
 )
-target_link_libraries(scenec_tests PRIVATE scenec_test_support doctest::doctest)
+target_link_libraries(scenec_tests PRIVATE scenec_test_support doctest::doctest OpenEXR::OpenEXR)
 scenec_precompile(scenec_tests)
 add_test(NAME unit COMMAND scenec_tests)
 add_executable(image_tool support/image_tool.cpp)
