@@ -92,8 +92,9 @@ add_library(scenec_frontend STATIC
   frontend/mitsuba/xml_values.cpp
   frontend/mitsuba/mitsuba_lower.cpp
   frontend/image/image_reader.cpp
+  frontend/image/exr_chunk_check.cpp
 )
-target_link_libraries(scenec_frontend PUBLIC scenec_ir taocpp::pegtl pugixml::pugixml PRIVATE OpenEXR::OpenEXR ${STB_LIBRARY})
+target_link_libraries(scenec_frontend PUBLIC scenec_ir taocpp::pegtl pugixml::pugixml PRIVATE OpenEXR::OpenEXR OpenEXR::OpenEXRCore ${STB_LIBRARY})
 scenec_precompile(scenec_frontend)
 
 # passes: IR -> IR transformations, one job per file.

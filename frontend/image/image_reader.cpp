@@ -1,5 +1,7 @@
 #include "frontend/image/image_reader.hpp"
 
+#include "frontend/image/exr_chunk_check.hpp"
+
 #include <bit>
 #include <cctype>
 #include <charconv>
@@ -277,7 +279,7 @@ bool exr_may_open(std::string_view b, size_t file_size, std::string& err) {
 }
 
 bool decode_exr(std::string_view b, Image& out, std::string& err) {
-  if (!exr_may_open(b, b.size(), err)) return false;
+  if (!exr_may_open(b, b.size(), err) || !exr_chunks_present(b, err)) return false;
   try {
     Imf::StdISStream stream;
     stream.str(std::string(b));

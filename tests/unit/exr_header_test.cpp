@@ -103,12 +103,14 @@ TEST_CASE("an EXR header whose blocks could not fit in the file is refused befor
     CHECK_MESSAGE(err.find("more than its") != std::string::npos, err);
     fs::remove(f);
   }
-  // The same headers with few channels, whose blocks fit, pass our check: what OpenEXR then
-  // makes of their empty chunks is its own (3.1 reads them without an error).
-  for (const std::string& fits : {exr_header(3, 64, 64, 0, 64), exr_header(3, 512, 256, 9, 0)}) {
+  // The same headers with few channels: their blocks fit, but their chunks are empty (the
+  // offset table points at zeros). OpenEXR 3.1 read the tiled one as uninitialized memory
+  // (NaN and noise) without an error.
+  for (const std::string& empty : {exr_header(3, 64, 64, 0, 64), exr_header(3, 64, 64, 3, 64), exr_header(3, 512, 16, 3, 0)}) {
     Image out;
     std::string err;
-    if (!decode_image(fits, "fits.exr", out, err)) CHECK_MESSAGE(err.find("more than its") == std::string::npos, err);
+    CHECK_FALSE(decode_image(empty, "empty-chunks.exr", out, err));
+    CHECK_MESSAGE(err.find("missing or empty") != std::string::npos, err);
   }
 }
 
@@ -116,8 +118,10 @@ TEST_CASE("tiled and scanline EXRs written by OpenEXR read back") {
   struct Case {
     int w, h, tile;  // tile 0: scanlines
     Imf::Compression compression;
+    Imf::LevelMode levels = Imf::ONE_LEVEL;
   } cases[] = {{100, 50, 64, Imf::ZIP_COMPRESSION}, {8, 8, 256, Imf::PIZ_COMPRESSION}, {33, 17, 16, Imf::NO_COMPRESSION},
-               {300, 20, 0, Imf::DWAB_COMPRESSION}, {40, 40, 0, Imf::PIZ_COMPRESSION}};
+               {300, 20, 0, Imf::DWAB_COMPRESSION}, {40, 40, 0, Imf::PIZ_COMPRESSION},
+               {37, 21, 8, Imf::ZIP_COMPRESSION, Imf::MIPMAP_LEVELS}, {37, 21, 8, Imf::NO_COMPRESSION, Imf::RIPMAP_LEVELS}};
   for (const Case& c : cases) {
     CAPTURE(c.w);
     CAPTURE(c.tile);
@@ -128,9 +132,14 @@ TEST_CASE("tiled and scanline EXRs written by OpenEXR read back") {
     Imf::Header header(c.w, c.h);
     header.compression() = c.compression;
     if (c.tile > 0) {
-      Imf::TiledRgbaOutputFile file(os, header, Imf::WRITE_RGB, c.tile, c.tile, Imf::ONE_LEVEL);
-      file.setFrameBuffer(px.data(), 1, size_t(c.w));
-      file.writeTiles(0, file.numXTiles() - 1, 0, file.numYTiles() - 1);
+      Imf::TiledRgbaOutputFile file(os, header, Imf::WRITE_RGB, c.tile, c.tile, c.levels);
+      // Every level (the reduced ones hold the same pattern's corner: we read level 0 only).
+      for (int ly = 0; ly < file.numYLevels(); ++ly)
+        for (int lx = 0; lx < file.numXLevels(); ++lx) {
+          if (c.levels == Imf::MIPMAP_LEVELS && lx != ly) continue;
+          file.setFrameBuffer(px.data(), 1, size_t(c.w));
+          file.writeTiles(0, file.numXTiles(lx) - 1, 0, file.numYTiles(ly) - 1, lx, ly);
+        }
     } else {
       Imf::RgbaOutputFile file(os, header, Imf::WRITE_RGB);
       file.setFrameBuffer(px.data(), 1, size_t(c.w));
