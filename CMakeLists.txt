@@ -56,6 +56,7 @@ find_package(CLI11 REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenEXR REQUIRED)
+find_package(JPEG REQUIRED)  # libjpeg-turbo: JPEG pixels (frontend/image/jpeg_decoder.hpp)
 # Debian's libstb-dev builds stb_image and stb_image_write into libstb.so.
 find_library(STB_LIBRARY stb REQUIRED)
 find_path(STB_INCLUDE_DIR stb/stb_image.h REQUIRED)
@@ -93,8 +94,9 @@ add_library(scenec_frontend STATIC
   frontend/mitsuba/mitsuba_lower.cpp
   frontend/image/image_reader.cpp
   frontend/image/exr_chunk_check.cpp
+  frontend/image/jpeg_decoder.cpp
 )
-target_link_libraries(scenec_frontend PUBLIC scenec_ir taocpp::pegtl pugixml::pugixml PRIVATE OpenEXR::OpenEXR OpenEXR::OpenEXRCore ${STB_LIBRARY})
+target_link_libraries(scenec_frontend PUBLIC scenec_ir taocpp::pegtl pugixml::pugixml PRIVATE OpenEXR::OpenEXR OpenEXR::OpenEXRCore JPEG::JPEG ${STB_LIBRARY})
 scenec_precompile(scenec_frontend)
 
 # passes: IR -> IR transformations, one job per file.

@@ -3,7 +3,7 @@
 # Used by the quick start (driver/quickstart.sh) and the test command (tests/run.sh).
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
-packages="build-essential cmake ninja-build git gzip tao-pegtl-dev libpugixml-dev libeigen3-dev doctest-dev libspdlog-dev libfmt-dev libcli11-dev zlib1g-dev libopenexr-dev libstb-dev"
+packages="build-essential cmake ninja-build git gzip tao-pegtl-dev libpugixml-dev libeigen3-dev doctest-dev libspdlog-dev libfmt-dev libcli11-dev zlib1g-dev libopenexr-dev libstb-dev libjpeg62-turbo-dev"
 missing=""
 for p in $packages; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

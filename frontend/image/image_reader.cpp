@@ -1,6 +1,7 @@
 #include "frontend/image/image_reader.hpp"
 
 #include "frontend/image/exr_chunk_check.hpp"
+#include "frontend/image/jpeg_decoder.hpp"
 
 #include <bit>
 #include <cctype>
@@ -261,7 +262,7 @@ bool exr_header_fits(std::string_view b, size_t file_size, std::string& err) {
     // A block of scanlines holds at most the whole image, so the image's bound applies to it;
     // a tile may be larger than the image, but a real file's tiles are small (OpenEXR writes
     // 64x64 by default).
-    if (blk.width > 0 && blk.height > 0 && blk.bytes() / 4 > plausible_values(file_size))
+    if ((blk.tile_x > 0 || (blk.width > 0 && blk.height > 0)) && blk.bytes() / 4 > plausible_values(file_size))
       return (err = fmt::format("is not a readable OpenEXR file (a block of its {:g}-byte pixels claims {:.0f} bytes, more than its {} bytes can hold)",
                                 blk.bytes_per_pixel, blk.bytes(), file_size), false);
     if (!multipart) return true;
@@ -481,9 +482,13 @@ bool decode_image(std::string_view bytes, std::string_view name, Image& out, std
   out = Image{};
   const ImageFormat f = sniff(bytes);
   if (format) *format = f;
-  bool ok = f == ImageFormat::Exr   ? decode_exr(bytes, out, err)
-            : f == ImageFormat::Pfm ? decode_pfm(bytes, out, err)
-                                    : stb_may_read(bytes, f, /*whole=*/true, err) && decode_stb(bytes, out, err);
+  auto fits = [](long long w, long long h, int c, size_t file_bytes, std::string& e) {
+    return size_ok(w, h, c, e) && plausible_size(w, h, c, file_bytes, e);
+  };
+  bool ok = f == ImageFormat::Exr    ? decode_exr(bytes, out, err)
+            : f == ImageFormat::Pfm  ? decode_pfm(bytes, out, err)
+            : f == ImageFormat::Jpeg ? decode_jpeg(bytes, out, err, fits)
+                                     : stb_may_read(bytes, f, /*whole=*/true, err) && decode_stb(bytes, out, err);
   if (!ok) err = fmt::format("{} {}", name, err);
   return ok;
 }

@@ -67,6 +67,32 @@ TEST_CASE("8-bit formats keep their code values, channels and orientation") {
     }
 }
 
+TEST_CASE("a truncated or corrupt JPEG is an error, not an image with made-up pixels") {
+  // libjpeg-turbo goes on past such data (grey, or zeros) with a warning; we refuse it. Stray
+  // bytes before a marker only warn as well, and lose no pixel: those still read.
+  const Image in = pattern(64, 48, 3, Image::Encoding::Srgb, Image::Precision::U8);
+  std::string bytes, err;
+  REQUIRE(encode_image(in, ImageFormat::Jpeg, bytes, err));
+  Image whole, out;
+  REQUIRE_MESSAGE(decode_image(bytes, "whole.jpg", whole, err), err);
+  for (size_t cut : {size_t(2), size_t(100), bytes.size() / 2}) {
+    CAPTURE(cut);
+    CHECK_FALSE(decode_image(std::string_view(bytes).substr(0, bytes.size() - cut), "cut.jpg", out, err));
+    CHECK_MESSAGE(err.find("cut.jpg is not a readable JPEG file (") == 0, err);
+  }
+  std::string stray = bytes;
+  stray.insert(stray.size() - 2, "junk");  // before the end-of-image marker
+  REQUIRE_MESSAGE(decode_image(stray, "stray.jpg", out, err), err);
+  CHECK(out.pixels == whole.pixels);
+  // A Huffman table libjpeg finds bogus (Debian's stb shifted its bit buffer past 31 on this
+  // file: UBSan, found by fuzzing).
+  std::ifstream f(SCENEC_SOURCE_DIR "/tests/fuzz/regressions/image/jpeg-corrupt-huffman-shift-32.jpg", std::ios::binary);
+  const std::string corrupt((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  REQUIRE(corrupt.size() > 1000);
+  CHECK_FALSE(decode_image(corrupt, "corrupt.jpg", out, err));
+  CHECK_MESSAGE(err.find("Huffman") != std::string::npos, err);
+}
+
 TEST_CASE("JPEG is lossy but keeps size, encoding and the picture") {
   const Image in = pattern(16, 16, 3, Image::Encoding::Srgb, Image::Precision::U8);
   std::string bytes, err;
