@@ -161,8 +161,9 @@ int run_serialized(const uint8_t* data, size_t size) {
   return 0;
 }
 
-// Every image format we read (PFM ours; EXR through OpenEXR; PNG, JPEG, TGA, BMP and
-// Radiance HDR through stb_image), as the asset plan calls them: the format from the bytes.
+// Every image format we read (PFM ours; EXR through OpenEXR; JPEG through libjpeg-turbo;
+// PNG, TGA, BMP and Radiance HDR through stb_image), as the asset plan calls them: the
+// format from the bytes.
 int run_image(const uint8_t* data, size_t size) {
   Image img;
   std::string err;
