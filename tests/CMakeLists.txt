@@ -33,7 +33,7 @@ add_executable(scenec_tests
   unit/chunked_vector_test.cpp
   unit/exr_header_test.cpp
 )
-target_link_libraries(scenec_tests PRIVATE scenec_test_support doctest::doctest OpenEXR::OpenEXR)
+target_link_libraries(scenec_tests PRIVATE scenec_test_support doctest::doctest OpenEXR::OpenEXR JPEG::JPEG ${STB_LIBRARY})
 scenec_precompile(scenec_tests)
 add_test(NAME unit COMMAND scenec_tests)
 add_executable(image_tool support/image_tool.cpp)

@@ -40,9 +40,12 @@ bool run(jpeg_decompress_struct& cinfo, ErrorManager& em, std::string_view b, Im
   if (setjmp(em.jump)) return false;
   jpeg_mem_src(&cinfo, reinterpret_cast<const unsigned char*>(b.data()), static_cast<unsigned long>(b.size()));
   jpeg_read_header(&cinfo, TRUE);
-  cinfo.out_color_space = cinfo.num_components == 1 ? JCS_GRAYSCALE : JCS_RGB;  // CMYK: libjpeg refuses (an error)
+  // CMYK and YCCK (Adobe's, as Photoshop writes them) come out as CMYK, which libjpeg will
+  // not turn into RGB: done below, as stb_image did.
+  const bool cmyk = cinfo.jpeg_color_space == JCS_CMYK || cinfo.jpeg_color_space == JCS_YCCK;
+  cinfo.out_color_space = cinfo.num_components == 1 ? JCS_GRAYSCALE : cmyk ? JCS_CMYK : JCS_RGB;
   jpeg_calc_output_dimensions(&cinfo);
-  const int c = cinfo.out_color_space == JCS_GRAYSCALE ? 1 : 3;
+  const int c = cinfo.out_color_space == JCS_GRAYSCALE ? 1 : 3, stored = cmyk ? 4 : c;
   if (!size_ok(cinfo.output_width, cinfo.output_height, c, b.size(), err)) return false;
   out.width = int(cinfo.output_width);
   out.height = int(cinfo.output_height);
@@ -51,12 +54,18 @@ bool run(jpeg_decompress_struct& cinfo, ErrorManager& em, std::string_view b, Im
   out.precision = Image::Precision::U8;
   out.pixels.resize(size_t(out.width) * size_t(out.height) * size_t(c));
   jpeg_start_decompress(&cinfo);
-  JSAMPARRAY row = (*cinfo.mem->alloc_sarray)(reinterpret_cast<j_common_ptr>(&cinfo), JPOOL_IMAGE, cinfo.output_width * JDIMENSION(c), 1);
+  JSAMPARRAY row = (*cinfo.mem->alloc_sarray)(reinterpret_cast<j_common_ptr>(&cinfo), JPOOL_IMAGE, cinfo.output_width * JDIMENSION(stored), 1);
   while (cinfo.output_scanline < cinfo.output_height) {
     const size_t y = cinfo.output_scanline;
     if (jpeg_read_scanlines(&cinfo, row, 1) != 1) break;
     float* dst = out.pixels.data() + y * size_t(out.width) * size_t(c);
-    for (size_t i = 0; i < size_t(out.width) * size_t(c); ++i) dst[i] = float(row[0][i]) / 255.f;
+    const JSAMPLE* src = row[0];
+    if (cmyk) {  // Adobe stores CMYK inverted: a channel's code value times K's
+      for (size_t x = 0; x < size_t(out.width); ++x, src += 4)
+        for (int k = 0; k < 3; ++k) dst[x * 3 + size_t(k)] = float((unsigned(src[k]) * src[3] + 127) / 255) / 255.f;
+    } else {
+      for (size_t i = 0; i < size_t(out.width) * size_t(c); ++i) dst[i] = float(src[i]) / 255.f;
+    }
   }
   jpeg_finish_decompress(&cinfo);
   return true;

@@ -9,6 +9,8 @@
 #include <fstream>
 
 #include <fmt/format.h>
+#include <jpeglib.h>
+#include <stb/stb_image.h>
 #include <unistd.h>
 
 #include "backend/image/image_writer.hpp"
@@ -91,6 +93,47 @@ TEST_CASE("a truncated or corrupt JPEG is an error, not an image with made-up pi
   REQUIRE(corrupt.size() > 1000);
   CHECK_FALSE(decode_image(corrupt, "corrupt.jpg", out, err));
   CHECK_MESSAGE(err.find("Huffman") != std::string::npos, err);
+}
+
+TEST_CASE("a CMYK JPEG reads as RGB, as stb_image read it") {
+  // Written with libjpeg as CMYK; libjpeg-turbo decodes it to CMYK only, and we make RGB.
+  const int w = 24, h = 16;
+  std::vector<unsigned char> cmyk(size_t(w) * h * 4);
+  for (size_t i = 0; i < cmyk.size(); ++i) cmyk[i] = (unsigned char)((i * 37 + (i / 4) * 11) % 256);
+  jpeg_compress_struct cinfo;
+  jpeg_error_mgr jerr;
+  cinfo.err = jpeg_std_error(&jerr);
+  jpeg_create_compress(&cinfo);
+  unsigned char* mem = nullptr;
+  unsigned long size = 0;
+  jpeg_mem_dest(&cinfo, &mem, &size);
+  cinfo.image_width = w;
+  cinfo.image_height = h;
+  cinfo.input_components = 4;
+  cinfo.in_color_space = JCS_CMYK;
+  jpeg_set_defaults(&cinfo);
+  jpeg_set_quality(&cinfo, 95, TRUE);
+  jpeg_start_compress(&cinfo, TRUE);
+  for (int y = 0; y < h; ++y) {
+    JSAMPROW row = cmyk.data() + size_t(y) * w * 4;
+    jpeg_write_scanlines(&cinfo, &row, 1);
+  }
+  jpeg_finish_compress(&cinfo);
+  jpeg_destroy_compress(&cinfo);
+  const std::string bytes(reinterpret_cast<const char*>(mem), size);
+  free(mem);
+  Image out;
+  std::string err;
+  REQUIRE_MESSAGE(decode_image(bytes, "cmyk.jpg", out, err), err);
+  REQUIRE(out.channels == 3);
+  int sw = 0, sh = 0, sc = 0;
+  unsigned char* px = stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), int(bytes.size()), &sw, &sh, &sc, 3);
+  REQUIRE(px);
+  REQUIRE(sw == w);
+  double worst = 0;
+  for (size_t i = 0; i < size_t(w) * h * 3; ++i) worst = std::max(worst, std::abs(double(px[i]) - out.pixels[i] * 255.0));
+  stbi_image_free(px);
+  CHECK(worst <= 4);  // the two decoders' IDCTs differ by a few code values
 }
 
 TEST_CASE("JPEG is lossy but keeps size, encoding and the picture") {
