@@ -408,26 +408,37 @@ bool stb_may_read(std::string_view b, ImageFormat f, bool whole, std::string& er
   return true;
 }
 
-// Debian's stb_image copies a PNG's first IDAT chunk into a buffer it has not allocated yet
-// when that chunk is empty: memcpy to a null pointer (fuzzing, UBSan), which lets a compiler
-// drop stb's later checks of that pointer. An empty IDAT holds nothing, so a copy without the
-// empty ones before the first with data is the same image; true when there were any.
-bool png_without_leading_empty_idat(std::string_view b, std::string& copy) {
+// What a PNG must be before Debian's stb_image decodes it (the whole file):
+// - No chunk may claim more bytes than the file has left: stb grows its IDAT buffer to the
+//   claim before reading (an 85-byte file asked for 2 GB: fuzzing).
+// - stb copies a first IDAT chunk that is empty into a buffer it has not allocated yet:
+//   memcpy to a null pointer (fuzzing, UBSan), which lets a compiler drop stb's later checks
+//   of that pointer. An empty IDAT holds nothing, so `copy` gets the file without the empty
+//   ones before the first with data (`copied` is then true): the same image.
+bool png_chunks_ok(std::string_view b, std::string& copy, bool& copied, std::string& err) {
   auto be32 = [&](size_t i) {
     return uint32_t(uint8_t(b[i])) << 24 | uint32_t(uint8_t(b[i + 1])) << 16 | uint32_t(uint8_t(b[i + 2])) << 8 | uint32_t(uint8_t(b[i + 3]));
   };
-  std::vector<size_t> empty;  // where the empty IDAT chunks start
-  for (size_t p = 8; p + 12 <= b.size();) {  // length, type, data, CRC
+  copied = false;
+  std::vector<size_t> empty;  // where the empty IDAT chunks before the first with data start
+  bool data_seen = false;
+  for (size_t p = 8; p < b.size();) {  // length, type, data, CRC
+    // A cut chunk header: stb reads zeros past the end, and a length of 0x40000000 from
+    // three bytes and a zero (what fuzzing found).
+    if (b.size() - p < 12) return (err = "is not a valid PNG file (it ends inside a chunk)", false);
     const uint32_t len = be32(p);
     const std::string_view type = b.substr(p + 4, 4);
-    if (len > b.size() - p - 12 || type == "IEND") break;  // stb reports what is wrong
-    if (type == "IDAT") {
-      if (len > 0) break;  // stb has its buffer from here on
-      empty.push_back(p);
+    if (len > b.size() - p - 12)
+      return (err = fmt::format("is not a valid PNG file (a chunk claims {} bytes, more than the file has left)", len), false);
+    if (type == "IEND") break;
+    if (type == "IDAT" && !data_seen) {
+      if (len > 0) data_seen = true;
+      else empty.push_back(p);
     }
     p += 12 + len;
   }
-  if (empty.empty()) return false;
+  if (empty.empty()) return true;
+  copied = true;
   copy.clear();
   size_t from = 0;
   for (size_t at : empty) {
@@ -442,7 +453,11 @@ bool png_without_leading_empty_idat(std::string_view b, std::string& copy) {
 bool decode_stb(std::string_view b, Image& out, std::string& err) {
   if (b.size() > size_t(INT32_MAX)) return (err = "is too large", false);
   std::string png_copy;
-  if (sniff(b) == ImageFormat::Png && png_without_leading_empty_idat(b, png_copy)) b = png_copy;
+  bool copied = false;
+  if (sniff(b) == ImageFormat::Png) {
+    if (!png_chunks_ok(b, png_copy, copied, err)) return false;
+    if (copied) b = png_copy;
+  }
   const auto* data = reinterpret_cast<const stbi_uc*>(b.data());
   const int len = int(b.size());
   int w = 0, h = 0, c = 0;

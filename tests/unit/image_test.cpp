@@ -318,6 +318,26 @@ TEST_CASE("a PNG whose first IDAT chunk is empty reads as the same image") {
   CHECK_FALSE(decode_image(cut, "only-empty-idat.png", b, err));
 }
 
+TEST_CASE("a PNG cut inside a chunk, or with a chunk longer than the file, is refused before stb sizes its buffer") {
+  // stb grew its IDAT buffer to what a chunk claims, reading zeros past the end: an 85-byte
+  // file (a chunk header cut after three bytes) asked for 2 GB (fuzzing).
+  const Image in = pattern(7, 5, 3, Image::Encoding::Srgb, Image::Precision::U8);
+  std::string bytes, err;
+  REQUIRE(encode_image(in, ImageFormat::Png, bytes, err));
+  const size_t iend = bytes.rfind("IEND");
+  REQUIRE(iend != std::string::npos);
+  Image out;
+  const std::string cut_header = bytes.substr(0, iend - 4) + std::string("\x40\x00\x00", 3);
+  CHECK_FALSE(decode_image(cut_header, "cut-header.png", out, err));
+  CHECK_MESSAGE(err.find("it ends inside a chunk") != std::string::npos, err);
+  std::string long_chunk = bytes;
+  const size_t idat = long_chunk.find("IDAT");
+  long_chunk.replace(idat - 4, 4, std::string("\x3f\xff\xff\xff", 4));
+  CHECK_FALSE(decode_image(long_chunk, "long-chunk.png", out, err));
+  CHECK_MESSAGE(err.find("more than the file has left") != std::string::npos, err);
+  CHECK(decode_image(bytes + "trailing bytes after IEND", "trailing.png", out, err));
+}
+
 TEST_CASE("header-only reads match the decoded image") {
   const auto dir = std::filesystem::temp_directory_path() / "scenec_image_info";
   std::filesystem::create_directories(dir);
