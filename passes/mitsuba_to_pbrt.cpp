@@ -118,6 +118,16 @@ class Converter {
   // Shapes using a mask BSDF get its opacity as pbrt's alpha.
   std::vector<std::pair<uint32_t, Param>> mask_alpha_;
   void shape(Shape& sh);
+  // A point or vector parameter (a sphere's center, a cylinder's ends, a direction): its
+  // three values, or `fallback` when it is missing. Given with another count (a <float>, which
+  // Mitsuba refuses), it is an error and `fallback` stands in (fuzzing read past a float).
+  Vec3 three_values(const Param* p, const Vec3& fallback) {
+    if (!p) return fallback;
+    if (p->floats.size() == 3) return Vec3(p->floats[0], p->floats[1], p->floats[2]);
+    d_.error(Group::Invalid, p->loc, p->name,
+             fmt::format("\"{}\" needs a point or vector (three values), not {} value{}", p->name, p->floats.size(), p->floats.size() == 1 ? "" : "s"));
+    return fallback;
+  }
   void light(Light& l);
   void area_light(AreaLight& a);
   void texture(Texture& t);
@@ -737,7 +747,7 @@ void Converter::shape(Shape& sh) {
     mesh(pts, idx, nrm, uv);
   } else if (sh.type == "sphere") {
     const Param* c = in.get({"center"});
-    Vec3 center = c ? Vec3(c->floats[0], c->floats[1], c->floats[2]) : Vec3::Zero();
+    Vec3 center = three_values(c, Vec3::Zero());
     out.add(ParamList::make_float("radius", {float(in.num({"radius"}).value_or(1))}, sh.loc));
     // Mitsuba's sphere has v = 0 at +z, pbrt's at -z: a mirror in z gives the same uv at
     // the same point. pbrt's normal then follows the mirrored frame inward unless reversed
@@ -756,8 +766,8 @@ void Converter::shape(Shape& sh) {
   } else if (sh.type == "cylinder") {
     const Param* a = in.get({"p0"});
     const Param* b = in.get({"p1"});
-    Vec3 p0 = a ? Vec3(a->floats[0], a->floats[1], a->floats[2]) : Vec3(0, 0, 0);
-    Vec3 p1 = b ? Vec3(b->floats[0], b->floats[1], b->floats[2]) : Vec3(0, 0, 1);
+    Vec3 p0 = three_values(a, Vec3(0, 0, 0));
+    Vec3 p1 = three_values(b, Vec3(0, 0, 1));
     double len = (p1 - p0).norm();
     // A frame with z along p1 - p0; pbrt's cylinder spans z in [0, len].
     Vec3 z = (p1 - p0) / len, x = std::abs(z.x()) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
@@ -820,7 +830,7 @@ void Converter::light(Light& l) {
   } else if (t == "directional") {
     if (auto e = spectrum(in.get({"irradiance"}), "L")) out.add(*e);
     Vec3 dir(0, 0, 1);
-    if (const Param* d = in.get({"direction"})) dir = Vec3(d->floats[0], d->floats[1], d->floats[2]);
+    dir = three_values(in.get({"direction"}), dir);
     out.add(ParamList::make_typed(ParamType::Point3, "from", {0, 0, 0}));
     out.add(ParamList::make_typed(ParamType::Point3, "to", {float(dir.x()), float(dir.y()), float(dir.z())}));
     t = "distant";

@@ -445,3 +445,27 @@ TEST_CASE("Mitsuba sun: the default place and time give the sun's direction, thr
   CHECK(from->floats[2] == doctest::Approx(-local.y()).epsilon(1e-5));
   CHECK(from->floats[1] == doctest::Approx(local.z()).epsilon(1e-5));
 }
+
+TEST_CASE("Mitsuba -> pbrt: a point or vector given as a <float> is a located error, not a read past it") {
+  // A sphere's center, a cylinder's ends and a directional emitter's direction were read as
+  // three floats whatever they held (fuzzing: ASan, a heap-buffer-overflow).
+  for (const char* body : {"<shape type=\"sphere\"><float name=\"center\" value=\"0.05\"/></shape>",
+                           "<shape type=\"cylinder\"><float name=\"p0\" value=\"1\"/></shape>",
+                           "<shape type=\"cylinder\"><float name=\"p1\" value=\"1\"/></shape>",
+                           "<emitter type=\"directional\"><float name=\"direction\" value=\"1\"/></emitter>"}) {
+    CAPTURE(body);
+    auto l = lower_text(std::string("<scene version=\"3.0.0\">\n") + body + "\n</scene>");
+    REQUIRE(l->ok);
+    PassContext ctx{l->scene, l->diags};
+    mitsuba_to_pbrt(ctx);
+    REQUIRE(l->diags.error_count() == 1);
+    CHECK(l->diags.all()[0].message.find("needs a point or vector (three values), not 1 value") != std::string::npos);
+    CHECK(l->diags.all()[0].loc.valid());  // located
+  }
+  // Three values still convert.
+  auto l = lower_text("<scene version=\"3.0.0\"><shape type=\"sphere\"><point name=\"center\" x=\"1\" y=\"2\" z=\"3\"/></shape></scene>");
+  REQUIRE(l->ok);
+  PassContext ctx{l->scene, l->diags};
+  mitsuba_to_pbrt(ctx);
+  CHECK(l->diags.error_count() == 0);
+}
