@@ -450,11 +450,11 @@ bool png_chunks_ok(std::string_view b, std::string& copy, bool& copied, std::str
 }
 
 // --- stb_image: PNG, JPEG, TGA, BMP, Radiance HDR.
-bool decode_stb(std::string_view b, Image& out, std::string& err) {
+bool decode_stb(std::string_view b, ImageFormat f, Image& out, std::string& err) {
   if (b.size() > size_t(INT32_MAX)) return (err = "is too large", false);
   std::string png_copy;
   bool copied = false;
-  if (sniff(b) == ImageFormat::Png) {
+  if (f == ImageFormat::Png) {  // the format decode_image sniffed
     if (!png_chunks_ok(b, png_copy, copied, err)) return false;
     if (copied) b = png_copy;
   }
@@ -503,7 +503,7 @@ bool decode_image(std::string_view bytes, std::string_view name, Image& out, std
   bool ok = f == ImageFormat::Exr    ? decode_exr(bytes, out, err)
             : f == ImageFormat::Pfm  ? decode_pfm(bytes, out, err)
             : f == ImageFormat::Jpeg ? decode_jpeg(bytes, out, err, fits)
-                                     : stb_may_read(bytes, f, /*whole=*/true, err) && decode_stb(bytes, out, err);
+                                     : stb_may_read(bytes, f, /*whole=*/true, err) && decode_stb(bytes, f, out, err);
   if (!ok) err = fmt::format("{} {}", name, err);
   return ok;
 }
