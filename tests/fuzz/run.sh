@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Fuzzes every target (or those named) for SECONDS each with libFuzzer, under AddressSanitizer
 # and UndefinedBehaviorSanitizer: installs clang and its runtime if missing, builds into
-# build-fuzz/ (with an instrumented OpenEXR: tests/fuzz/build_openexr.sh), seeds each target
-# from corpus/, tests/ and ../shared/corpus (tests/fuzz/seeds.sh), and keeps what it finds
-# in tests/fuzz/regressions/<target>/ (the test suite replays those: tests/fuzz/replay_test.sh).
+# build-fuzz/ (with an instrumented OpenEXR and libjpeg-turbo: tests/fuzz/build_openexr.sh,
+# build_libjpeg.sh), seeds each target from corpus/, tests/ and ../shared/corpus
+# (tests/fuzz/seeds.sh), and keeps what it finds in tests/fuzz/regressions/<target>/ (the
+# test suite replays those: tests/fuzz/replay_test.sh).
 # Prints the executions per target.
 #   bash tests/fuzz/run.sh [SECONDS=300] [TARGET...]
 set -euo pipefail
@@ -11,7 +12,7 @@ top=$(cd "$(dirname "$0")/../.." && pwd)
 secs=${1:-300}
 shift || true
 missing=""
-for p in clang libclang-rt-14-dev curl ca-certificates; do  # curl: tests/fuzz/build_openexr.sh
+for p in clang libclang-rt-14-dev curl ca-certificates; do  # curl: tests/fuzz/build_openexr.sh, build_libjpeg.sh
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
 done
 if [ -n "$missing" ]; then
@@ -22,13 +23,17 @@ if [ -n "$missing" ]; then
 fi
 SCENEC_DEPS_ONLY=1 bash "$top/driver/install-deps.sh"  # the libraries
 b="$top/build-fuzz"
-# OpenEXR built from Debian's source with the same instrumentation (stb_image is compiled into
-# the fuzz binaries: tests/fuzz/stb_instrumented.cpp); Debian's own library if that fails.
-exr=()
+# OpenEXR and libjpeg-turbo built from Debian's source with the same instrumentation
+# (stb_image is compiled into the fuzz binaries: tests/fuzz/stb_instrumented.cpp); Debian's
+# own library where that fails.
+libs=()
 if bash "$top/tests/fuzz/build_openexr.sh" "$b/openexr"; then
-  exr=(-DOpenEXR_DIR="$b/openexr/lib/cmake/OpenEXR")
+  libs+=(-DOpenEXR_DIR="$b/openexr/lib/cmake/OpenEXR")
 fi
-CXX=clang++ cmake -S "$top" -B "$b" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSCENEC_FUZZ=ON "${exr[@]}" >/dev/null
+if bash "$top/tests/fuzz/build_libjpeg.sh" "$b/libjpeg"; then
+  libs+=(-DJPEG_INCLUDE_DIR="$b/libjpeg/include" -DJPEG_LIBRARY="$b/libjpeg/lib/libjpeg.a")
+fi
+CXX=clang++ cmake -S "$top" -B "$b" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSCENEC_FUZZ=ON "${libs[@]}" >/dev/null
 cmake --build "$b" -j "$(nproc)" >/dev/null
 # A quarantine of 32 MB, not ASan's 256: freed memory is reused sooner instead of fresh pages
 # being faulted in for every allocation (fuzz_stream replays its corpus 1.3x faster). A
