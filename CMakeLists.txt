@@ -93,7 +93,10 @@ add_library(scenec_frontend STATIC
   frontend/mitsuba/xml_values.cpp
   frontend/mitsuba/mitsuba_lower.cpp
   frontend/image/image_reader.cpp
+  frontend/image/image_bounds.cpp
+  frontend/image/exr_header_check.cpp
   frontend/image/exr_chunk_check.cpp
+  frontend/image/stb_input_checks.cpp
   frontend/image/jpeg_decoder.cpp
 )
 target_link_libraries(scenec_frontend PUBLIC scenec_ir taocpp::pegtl pugixml::pugixml PRIVATE OpenEXR::OpenEXR OpenEXR::OpenEXRCore JPEG::JPEG ${STB_LIBRARY})

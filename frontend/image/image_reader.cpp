@@ -1,7 +1,10 @@
 #include "frontend/image/image_reader.hpp"
 
 #include "frontend/image/exr_chunk_check.hpp"
+#include "frontend/image/exr_header_check.hpp"
+#include "frontend/image/image_bounds.hpp"
 #include "frontend/image/jpeg_decoder.hpp"
+#include "frontend/image/stb_input_checks.hpp"
 
 #include <bit>
 #include <cctype>
@@ -60,33 +63,6 @@ bool read_bytes(const std::string& path, std::string& bytes, std::string& err, s
   bytes.resize(std::min<size_t>(size_t(size), limit));
   in.read(bytes.data(), std::streamsize(bytes.size()));
   if (!in && !in.eof()) return (err = "cannot be read", false);
-  return true;
-}
-
-// A compressed image cannot hold more values than its bytes could possibly encode: deflate
-// (PNG, EXR's ZIP) tops out near 1032:1, a flat JPEG at a few hundred pixels per byte, RLE
-// (TGA, HDR) at 128 pixels per run. Beyond 4096 values per byte of file the header lies,
-// and decoding would allocate gigabytes for a few bytes (fuzzing found a 25-byte one).
-// Fuzzing builds (FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION, the macro libFuzzer projects
-// share) allow 64 values per byte: zero-filling up to 4096 per byte of a 4 KB input was
-// most of each image run's time (perf: 60%), and no decoding path needs images that large.
-#ifdef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
-constexpr double kValuesPerByte = 64.0, kValuesFree = double(1 << 16);
-#else
-constexpr double kValuesPerByte = 4096.0, kValuesFree = double(1 << 20);
-#endif
-double plausible_values(size_t file_bytes) { return kValuesPerByte * double(file_bytes) + kValuesFree; }
-bool plausible_size(long long w, long long h, int c, size_t file_bytes, std::string& err) {
-  const double values = double(w) * double(h) * double(c);
-  if (values > plausible_values(file_bytes))
-    return (err = fmt::format("claims {}x{} pixels, more than its {} bytes can hold", w, h, file_bytes), false);
-  return true;
-}
-
-bool size_ok(long long w, long long h, int c, std::string& err) {
-  if (w <= 0 || h <= 0 || c <= 0 || c > 4) return (err = fmt::format("has an invalid size {}x{}x{}", w, h, c), false);
-  if (w > kMaxImagePixels / h)  // w * h could overflow (fuzzing found a PFM of 1e16 x 1e12)
-    return (err = fmt::format("is {}x{} pixels, more than scenec decodes ({})", w, h, kMaxImagePixels), false);
   return true;
 }
 
@@ -170,105 +146,6 @@ bool pick_exr_channels(const Imf::Header& header, ExrChannels& c, std::string& e
   return true;
 }
 
-// What one header says about the buffers OpenEXR allocates when it opens the file, before
-// it reads any pixel: one block (a tile, or the scanlines compressed together) of every
-// channel, whichever channels we then read.
-struct ExrBlock {
-  double bytes_per_pixel = 0;  // all channels (a subsampled channel counts its share)
-  int64_t width = 0, height = 0;  // data window
-  int64_t tile_x = 0, tile_y = 0;  // tiled files only
-  int compression = 0;
-
-  // Scanlines per block, as OpenEXR's compressors take them (ImfCompressor.cpp).
-  static int lines_of(int compression) {
-    switch (compression) {
-      case 0: case 1: case 2: return 1;  // none, RLE, ZIPS
-      case 3: case 5: return 16;  // ZIP, PXR24
-      case 4: case 6: case 7: case 8: return 32;  // PIZ, B44, B44A, DWAA
-      default: return 256;  // DWAB (and anything later: the most)
-    }
-  }
-  double bytes() const {
-    if (tile_x > 0) return bytes_per_pixel * double(tile_x) * double(tile_y);  // a whole tile, however small the image
-    return bytes_per_pixel * double(width) * double(std::min<int64_t>(height, lines_of(compression)));
-  }
-};
-
-// Reads the attributes ExrBlock needs from one attribute's value (OpenEXR's file layout).
-void note_exr_attribute(std::string_view name, std::string_view type, std::string_view v, ExrBlock& blk) {
-  auto i32 = [&](size_t at) {
-    int32_t x = 0;
-    if (at + 4 <= v.size()) std::memcpy(&x, v.data() + at, 4);
-    return x;
-  };
-  if (name == "channels" && type == "chlist") {
-    for (size_t q = 0; q < v.size() && v[q] != '\0';) {  // name, type, pLinear + 3 reserved, x and y sampling
-      const size_t end = v.find('\0', q);
-      if (end == std::string_view::npos || end + 17 > v.size()) break;
-      const int32_t pixel_type = i32(end + 1), xs = i32(end + 9), ys = i32(end + 13);
-      const double size = pixel_type == 1 ? 2 : 4;  // half, or uint and float (OpenEXR refuses others)
-      blk.bytes_per_pixel += size / double(std::max(1, xs)) / double(std::max(1, ys));
-      q = end + 17;
-    }
-  } else if (name == "dataWindow" && type == "box2i" && v.size() >= 16) {
-    blk.width = int64_t(i32(8)) - i32(0) + 1;
-    blk.height = int64_t(i32(12)) - i32(4) + 1;
-  } else if (name == "tiles" && type == "tiledesc" && v.size() >= 8) {
-    uint32_t x, y;
-    std::memcpy(&x, v.data(), 4);
-    std::memcpy(&y, v.data() + 4, 4);
-    blk.tile_x = x;
-    blk.tile_y = y;
-  } else if (name == "compression" && type == "compression" && !v.empty()) {
-    blk.compression = static_cast<unsigned char>(v[0]);
-  }
-}
-
-// OpenEXR allocates what a header claims before reading it: a string attribute's value as
-// its size field says (a 932-byte file took 1.9 GB: fuzzing), and a block of every channel
-// from the data window, the compression and the tile size (a 4.4 KB file of 200 channels
-// with 2048x2048 tiles took 1.7 GB). Every attribute's size is checked against the file's
-// (`file_size`: `b` may be its first bytes only), and a block against what the file could
-// hold (as plausible_size for the image), before OpenEXR opens it; OpenEXR's own limits
-// bound the rest, far above any real scene's maps (16k environment maps; tiles of 32 to
-// 256 pixels).
-bool exr_header_fits(std::string_view b, size_t file_size, std::string& err) {
-  size_t p = 8;  // magic number and version field
-  const bool multipart = b.size() > 5 && (static_cast<unsigned char>(b[5]) & 0x10);
-  auto string_at = [&](std::string_view& out) {  // a null-terminated name
-    const size_t end = b.find('\0', p);
-    if (end == std::string_view::npos) return false;
-    out = b.substr(p, end - p);
-    p = end + 1;
-    return true;
-  };
-  for (;;) {  // headers (one, or a multi-part file's, up to an empty one)
-    std::string_view name, type;
-    if (!string_at(name)) return true;  // past what we have: OpenEXR reports the rest
-    if (name.empty()) return true;
-    ExrBlock blk;
-    while (!name.empty()) {  // the attributes of one header
-      if (!string_at(type) || p + 4 > b.size()) return true;
-      int32_t size;
-      std::memcpy(&size, b.data() + p, 4);
-      p += 4;
-      if (size < 0 || size_t(size) > file_size - std::min(file_size, p))
-        return (err = fmt::format("is not a readable OpenEXR file (attribute \"{}\" claims {} bytes in a {}-byte file)", name, size, file_size), false);
-      if (p + size_t(size) > b.size()) return true;  // past what we have
-      note_exr_attribute(name, type, b.substr(p, size_t(size)), blk);
-      p += size_t(size);
-      if (!string_at(name)) return true;
-    }
-    // A block of scanlines holds at most the whole image, so the image's bound applies to it;
-    // a tile may be larger than the image, but a real file's tiles are small (OpenEXR writes
-    // 64x64 by default).
-    if ((blk.tile_x > 0 || (blk.width > 0 && blk.height > 0)) && blk.bytes() / 4 > plausible_values(file_size))
-      return (err = fmt::format("is not a readable OpenEXR file (a block of its {:g}-byte pixels claims {:.0f} bytes, more than its {} bytes can hold)",
-                                blk.bytes_per_pixel, blk.bytes(), file_size), false);
-    if (!multipart) return true;
-  }
-}
-
 // What may reach OpenEXR (decoding, or reading a header), as stb_may_read for stb_image.
 bool exr_may_open(std::string_view b, size_t file_size, std::string& err) {
   static const bool limited = [] {
@@ -306,146 +183,6 @@ bool decode_exr(std::string_view b, Image& out, std::string& err) {
   } catch (const std::exception& e) {
     return (err = fmt::format("is not a readable OpenEXR file ({})", e.what()), false);
   }
-  return true;
-}
-
-// Debian's stb_image (2022-09) writes past its Huffman table for a JPEG DHT segment whose
-// code counts add up to more than 256 (later stb refuses it: "bad DHT header"); fuzzing
-// found it. Every DHT of the file is checked before stb sees it, scans included (a
-// progressive JPEG has tables between them).
-bool jpeg_huffman_tables_ok(std::string_view b) {
-  // Past the end stb reads zeros, and so does this.
-  auto at = [&](size_t i) { return i < b.size() ? static_cast<unsigned char>(b[i]) : 0; };
-  size_t i = 2;  // after SOI
-  while (i + 4 <= b.size()) {
-    if (at(i) != 0xFF || at(i + 1) == 0xFF) {  // entropy-coded data, or fill bytes
-      ++i;
-      continue;
-    }
-    const unsigned char m = at(i + 1);
-    if (m == 0x00 || m == 0x01 || (m >= 0xD0 && m <= 0xD8)) {  // stuffing, TEM, RSTn, SOI: no length
-      i += 2;
-      continue;
-    }
-    if (m == 0xD9) return true;  // EOI
-    const size_t len = size_t(at(i + 2)) << 8 | at(i + 3);
-    if (len < 2) return true;  // stb reports it
-    if (m == 0xC4) {  // a truncated one too: stb reads it
-      for (size_t p = i + 4, end = i + 2 + len; p < end;) {
-        if (p + 17 > end) return false;
-        size_t codes = 0;
-        for (size_t k = 1; k <= 16; ++k) codes += at(p + k);
-        if (codes > 256) return false;
-        p += 17 + codes;
-      }
-    }
-    if (i + 2 + len > b.size()) return true;  // truncated
-    i += 2 + len;
-  }
-  return true;
-}
-
-// Radiance HDR: Debian's stb (2022-09) loops forever on a run-length-encoded scanline with a
-// dump of length zero (stbi__hdr_load), which is also what it reads past the end of a
-// truncated file: zeros (a file cut elsewhere decodes with black pixels). Walks the
-// scanlines as stb does and refuses both; whatever else stb would refuse, or read without
-// run-length encoding (bounded), is left to it.
-bool hdr_runs_ok(std::string_view b) {
-  auto at = [&](size_t i) -> unsigned { return i < b.size() ? static_cast<unsigned char>(b[i]) : 0u; };
-  size_t p = 0;
-  // stb's stbi__hdr_gettoken: up to a newline, kept as a C string of at most 1023 characters,
-  // so a line that starts with a NUL is an empty line to stb (fuzzing found a header ended
-  // that way, whose image we did not check and stb never finished).
-  auto line = [&] {
-    const size_t from = p;
-    while (p < b.size() && b[p] != '\n') ++p;
-    std::string l(b.substr(from, std::min<size_t>(p - from, 1023)));
-    if (p < b.size()) ++p;
-    return l.substr(0, l.find('\0'));
-  };
-  line();  // the signature (#?RADIANCE or #?RGBE)
-  while (p < b.size() && !line().empty()) {}  // header lines, up to an empty one
-  const std::string res = line();  // "-Y height +X width", the only layout stb reads
-  if (res.rfind("-Y ", 0) != 0) return true;
-  char* end = nullptr;
-  const long height = std::strtol(res.c_str() + 3, &end, 10);
-  while (*end == ' ') ++end;
-  if (std::strncmp(end, "+X ", 3) != 0) return true;
-  const long width = std::strtol(end + 3, nullptr, 10);
-  if (width < 8 || width >= 32768) return true;  // stb reads such an image flat
-  for (long j = 0; j < height; ++j) {
-    const unsigned c1 = at(p), c2 = at(p + 1), len = at(p + 2);
-    p += 3;
-    if (c1 != 2 || c2 != 2 || (len & 0x80)) return true;  // the rest is read flat (also past the end)
-    if (long(len << 8 | at(p++)) != width) return true;    // stb refuses it
-    for (int k = 0; k < 4; ++k)
-      for (long i = 0; i < width;) {
-        unsigned count = at(p++);
-        if (count > 128) {  // a run: one value
-          count -= 128;
-          ++p;
-        } else if (count == 0) {
-          return false;
-        } else {  // a dump: `count` values
-          p += count;
-        }
-        if (long(count) > width - i) return true;  // stb refuses it
-        i += count;
-      }
-    if (p > b.size()) return false;  // truncated: stb would fill the rest with zeros
-  }
-  return true;
-}
-
-// What may reach stb_image: only the formats we read, no JPEG whose Huffman tables it would
-// overrun, and (when decoding: `whole` is the whole file) no HDR it would never finish.
-bool stb_may_read(std::string_view b, ImageFormat f, bool whole, std::string& err) {
-  if (f == ImageFormat::Unknown) return (err = "is not an image scenec reads (OpenEXR, PFM, PNG, JPEG, TGA, BMP, Radiance HDR)", false);
-  if (f == ImageFormat::Jpeg && !jpeg_huffman_tables_ok(b))
-    return (err = "is not a valid JPEG file (a Huffman table of more than 256 codes)", false);
-  if (f == ImageFormat::Hdr && whole && !hdr_runs_ok(b))
-    return (err = "is not a valid Radiance HDR file (a run-length-encoded scanline ends early, or has a dump of length 0)", false);
-  return true;
-}
-
-// What a PNG must be before Debian's stb_image decodes it (the whole file):
-// - No chunk may claim more bytes than the file has left: stb grows its IDAT buffer to the
-//   claim before reading (an 85-byte file asked for 2 GB: fuzzing).
-// - stb copies a first IDAT chunk that is empty into a buffer it has not allocated yet:
-//   memcpy to a null pointer (fuzzing, UBSan), which lets a compiler drop stb's later checks
-//   of that pointer. An empty IDAT holds nothing, so `copy` gets the file without the empty
-//   ones before the first with data (`copied` is then true): the same image.
-bool png_chunks_ok(std::string_view b, std::string& copy, bool& copied, std::string& err) {
-  auto be32 = [&](size_t i) {
-    return uint32_t(uint8_t(b[i])) << 24 | uint32_t(uint8_t(b[i + 1])) << 16 | uint32_t(uint8_t(b[i + 2])) << 8 | uint32_t(uint8_t(b[i + 3]));
-  };
-  copied = false;
-  std::vector<size_t> empty;  // where the empty IDAT chunks before the first with data start
-  bool data_seen = false;
-  for (size_t p = 8; p < b.size();) {  // length, type, data, CRC
-    // A cut chunk header: stb reads zeros past the end, and a length of 0x40000000 from
-    // three bytes and a zero (what fuzzing found).
-    if (b.size() - p < 12) return (err = "is not a valid PNG file (it ends inside a chunk)", false);
-    const uint32_t len = be32(p);
-    const std::string_view type = b.substr(p + 4, 4);
-    if (len > b.size() - p - 12)
-      return (err = fmt::format("is not a valid PNG file (a chunk claims {} bytes, more than the file has left)", len), false);
-    if (type == "IEND") break;
-    if (type == "IDAT" && !data_seen) {
-      if (len > 0) data_seen = true;
-      else empty.push_back(p);
-    }
-    p += 12 + len;
-  }
-  if (empty.empty()) return true;
-  copied = true;
-  copy.clear();
-  size_t from = 0;
-  for (size_t at : empty) {
-    copy.append(b.substr(from, at - from));
-    from = at + 12;
-  }
-  copy.append(b.substr(from));
   return true;
 }
 

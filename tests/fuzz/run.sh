@@ -50,7 +50,7 @@ for t in "${targets[@]}"; do
   log="$b/fuzz-$t.log"
   # Images: inputs up to 4 KB. A header may claim up to 4096 values per byte of file (what
   # compression allows), and zero-filling those for 64 KB inputs held the rate at 430/s
-  # (fuzzing builds now allow 64 per byte: frontend/image/image_reader.cpp).
+  # (fuzzing builds now allow 64 per byte: frontend/image/image_bounds.cpp).
   # stream: 8 KB (each input is three conversions written to files: 87/s at 64 KB, 136/s at 8).
   max_len=65536
   [ "$t" = image ] && max_len=4096

@@ -1,5 +1,5 @@
 // OpenEXR headers that would make OpenEXR allocate far more than the file could hold are
-// refused before OpenEXR opens them (frontend/image/image_reader.cpp, exr_header_fits), and
+// refused before OpenEXR opens them (frontend/image/exr_header_check.cpp, exr_header_fits), and
 // real tiled and scanline files, written by OpenEXR itself, still read.
 #include <doctest/doctest.h>
 
