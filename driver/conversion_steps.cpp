@@ -65,7 +65,7 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
   } else if (o.mesh_format == "inline" && per_window) {
     pm.add("inline-ply-meshes", [dir = input.parent_path(), reads](PassContext& c) {
       inline_ply_meshes(c, dir, [reads](const std::string& path, MeshAsset& m, std::string& err) {
-        if (!reads.allows(path)) return (err = reads.refusal(path), false);
+        if (!reads.allows(path)) return (err = reads.refusal(path, path), false);
         PlyMesh mesh;
         if (!read_ply(path, mesh, err)) return false;
         m.P = std::move(mesh.P);
@@ -136,7 +136,7 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
       pm.add("plan-mitsuba-meshes", [&sm, folder, reads](PassContext& c) {
         plan_mitsuba_meshes(c, sm, folder, [reads](const std::string& type, const std::string& path, int index, MeshAsset& m,
                                                     std::string& err) {
-          if (!reads.allows(path)) return (err = reads.refusal(path), false);
+          if (!reads.allows(path)) return (err = reads.refusal(path, path), false);
           PlyMesh mesh;
           if (!(type == "obj" ? read_obj(path, mesh, err) : read_serialized(path, index, mesh, err))) return false;
           m.P = std::move(mesh.P);

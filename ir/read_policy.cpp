@@ -25,7 +25,10 @@ bool ReadPolicy::allows(const fs::path& file) const {
   return true;
 }
 
-std::string ReadPolicy::refusal(const std::string& name) const {
+std::string ReadPolicy::refusal(const std::string& name, const fs::path& file) const {
+  std::error_code ec;
+  (void)fs::weakly_canonical(fs::absolute(file, ec), ec);
+  if (ec) return fmt::format("\"{}\" cannot be resolved ({}): not read", name, ec.message());
   return fmt::format("\"{}\" is outside the input's folder ({}): not read (--allow-outside reads it)", name,
                      root ? root->string() : std::string());
 }

@@ -15,8 +15,10 @@ struct ReadPolicy {
   static ReadPolicy anywhere() { return {}; }
   static ReadPolicy inside(const std::filesystem::path& folder);
   bool allows(const std::filesystem::path& file) const;
-  // The message for a refused file, with the way out.
-  std::string refusal(const std::string& name) const;
+  // The message for a refused `file` (allows() was false), with the way out; `name` is the
+  // file as the scene wrote it. A path that cannot be resolved (a symlink loop, a name too
+  // long) is refused too, and says so: it is not known to be outside.
+  std::string refusal(const std::string& name, const std::filesystem::path& file) const;
 };
 
 }  // namespace scenec

@@ -176,7 +176,7 @@ void AssetPlanner::run(PassContext& ctx) {
           decided = q.strings[0] = from.lexically_relative(out_dir).generic_string();
       };
       if (!o_.reads.allows(from)) {
-        d.warning(Group::Io, q.loc, written, o_.reads.refusal(written) + "; referenced as it is");
+        d.warning(Group::Io, q.loc, written, o_.reads.refusal(written, from) + "; referenced as it is");
         rebase();
         continue;
       }

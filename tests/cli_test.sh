@@ -82,6 +82,20 @@ check assets-outside 0 "$scenec" "$tmp/ain/s.pbrt" --to pbrt-v4 -o "$tmp/aout0/s
 contains assets-outside-says '"../shared.png" is outside the input'"'"'s folder'
 [ ! -e "$tmp/aout0/assets/shared.png" ] && grep -q '"../shared.png"' "$tmp/aout0/s.pbrt" && pass=$((pass + 1)) ||
   { fail=$((fail + 1)); echo "FAIL: a file outside the input's folder was copied"; }
+# A name that cannot be resolved is refused for what it is, not as "outside": a symlink loop
+# and a name longer than the system takes (both said "outside the input's folder" before).
+mkdir -p "$tmp/unres"
+ln -s loop "$tmp/unres/loop"
+printf 'WorldBegin\nInclude "loop"\n' >"$tmp/unres/a.pbrt"
+check include-symlink-loop 1 "$scenec" "$tmp/unres/a.pbrt" --to pbrt-v4 -o "$tmp/unres/a4.pbrt"
+contains include-symlink-loop-says '"loop" cannot be resolved (Too many levels of symbolic links): not read'
+printf '<scene version="3.0.0"><include filename="loop"/></scene>\n' >"$tmp/unres/m.xml"
+check mitsuba-include-symlink-loop 1 "$scenec" "$tmp/unres/m.xml" --to pbrt-v4 -o "$tmp/unres/m4.pbrt"
+contains mitsuba-include-symlink-loop-says '"loop" cannot be resolved (Too many levels of symbolic links): not read'
+long=$(printf 'x%.0s' $(seq 300))
+printf 'WorldBegin\nTexture "t" "spectrum" "imagemap" "string filename" "%s.png"\nShape "sphere"\n' "$long" >"$tmp/unres/t.pbrt"
+check texture-name-too-long 0 "$scenec" "$tmp/unres/t.pbrt" --to pbrt-v4 -o "$tmp/unres/t4/t.pbrt" --assets=copy
+contains texture-name-too-long-says 'cannot be resolved (File name too long): not read; referenced as it is'
 check assets-copy 0 "$scenec" "$tmp/ain/s.pbrt" --to pbrt-v4 -o "$tmp/aout/s.pbrt" --assets=copy --allow-outside
 cmp -s "$tmp/ain/textures/red.png" "$tmp/aout/textures/red.png" && cmp -s "$tmp/shared.png" "$tmp/aout/assets/shared.png" &&
   grep -q '"assets/shared.png"' "$tmp/aout/s.pbrt" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: --assets=copy did not copy or rewrite"; }

@@ -202,7 +202,7 @@ class Loader {
       p = fs::exists(here, ec) || !fs::exists(main, ec) ? here : main;
     }
     if (!o_.reads.allows(p)) {
-      diags_.error(Group::Io, l, name, o_.reads.refusal(name));
+      diags_.error(Group::Io, l, name, o_.reads.refusal(name, p));
       return;
     }
     std::string canon = fs::weakly_canonical(p, ec).string();

@@ -603,7 +603,7 @@ void Parser::include(const std::string& name, SourceLoc l, bool is_import) {
   // pbrt resolves relative names against the main file's folder, also in nested includes.
   if (p.is_relative()) p = fs::path(search_dir_) / p;
   if (!opts_.reads.allows(p)) {
-    diags_.error(Group::Io, l, name, opts_.reads.refusal(name));
+    diags_.error(Group::Io, l, name, opts_.reads.refusal(name, p));
     return;
   }
   std::error_code ec;
