@@ -31,7 +31,10 @@ bool load(const std::string& path, const std::optional<Format>& from, const std:
           bool verbose, Loaded& out) {
   std::optional<Format> src = from ? from : detect_format(path);
   if (!src) {
-    std::cerr << fmt::format("scenec: error: cannot tell the format of \"{}\"\n", path);
+    if (const std::string why = unreadable_input(path); !why.empty())
+      std::cerr << fmt::format("scenec: error: cannot read \"{}\": {}\n", path, why);
+    else
+      std::cerr << fmt::format("scenec: error: cannot tell the format of \"{}\"\n", path);
     return false;
   }
   DiagnosticOptions dopt;

@@ -241,9 +241,8 @@ int Run::whole_scene(bool mitsuba_in) {
 int run_pipeline(const Options& o) {
   std::optional<Format> src = o.from ? o.from : detect_format(o.input);
   if (!src) {
-    std::error_code ec;  // (an unreadable folder on the way is an error code, not an exception)
-    if (!std::filesystem::exists(o.input, ec)) {
-      std::cerr << fmt::format("scenec: error: cannot read \"{}\": {}\n", o.input, ec ? ec.message() : "no such file");
+    if (const std::string why = unreadable_input(o.input); !why.empty()) {
+      std::cerr << fmt::format("scenec: error: cannot read \"{}\": {}\n", o.input, why);
       return kExitIo;
     }
     std::cerr << fmt::format("scenec: error: cannot tell the format of \"{}\"; give --from ({})\n", o.input,

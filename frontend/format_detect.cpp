@@ -43,6 +43,13 @@ std::string_view format_name(Format f) {
   return "?";
 }
 
+std::string unreadable_input(const std::string& path) {
+  std::error_code ec;  // (an unreadable folder on the way is an error code, not an exception)
+  if (!std::filesystem::exists(path, ec)) return ec ? ec.message() : "no such file";
+  if (std::filesystem::is_directory(path, ec)) return "is a directory";
+  return "";
+}
+
 std::optional<Format> detect_format(const std::string& path) {
   if (ends_with(path, ".pbrt") || ends_with(path, ".pbrt.gz") || ends_with(path, ".pbrtv4")) return Format::Pbrt;
   if (ends_with(path, ".xml")) return Format::Mitsuba;

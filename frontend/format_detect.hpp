@@ -12,5 +12,9 @@ std::optional<Format> format_from_name(std::string_view name);  // "pbrt-v4", "m
 std::string_view format_name(Format f);
 // From the extension, then the content; nullopt when neither tells.
 std::optional<Format> detect_format(const std::string& path);
+// Why an input whose format could not be told cannot be read at all ("no such file", "is a
+// directory", the system's reason), or "" when it can: what to say instead of "cannot tell
+// the format".
+std::string unreadable_input(const std::string& path);
 
 }  // namespace scenec

@@ -40,6 +40,14 @@ check bad-flag 2 "$scenec" "$scene" --to pbrt-v4 -Wbogus
 contains bad-flag "unknown warning group 'bogus'"
 check missing 3 "$scenec" "$tmp/none.pbrt" --to pbrt-v4
 contains missing "cannot read"
+# A folder given as the input is an I/O error, not a format that cannot be told (exit 4).
+mkdir -p "$tmp/a-folder"
+check input-folder 3 "$scenec" "$tmp/a-folder" --to pbrt-v4
+contains input-folder-says 'a-folder": is a directory'
+check diff-input-folder 3 "$scenec" diff "$tmp/a-folder" "$scene"
+contains diff-input-folder-says 'a-folder": is a directory'
+check diff-missing 3 "$scenec" diff "$tmp/none" "$scene"
+contains diff-missing-says 'none": no such file'
 check pbrt-to-lux 0 "$scenec" "$scene" --to lux -o "$tmp/x.lxs"
 grep -q '"float power" \[ 0 \]' "$tmp/x.lxs" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: pbrt -> lux area light without power 0"; }
 check unknown-format 2 "$scenec" "$scene" --to povray -o "$tmp/x.pov"
