@@ -51,9 +51,11 @@ bool OutputSink::close(std::string& error) {
   flush();
   std::string().swap(buf_);  // a closed sink waiting to be published holds no memory
   if (is_stdout_) {
-    std::fflush(stdout);
+    // Standard output buffers: a full disk or a closed descriptor shows only when flushed.
+    const bool ok = !failed_ && std::fflush(stdout) == 0 && !std::ferror(stdout);
+    if (!ok) error = "write failed: " + std::string(std::strerror(errno));
     file_ = nullptr;
-    return !failed_;
+    return ok;
   }
   bool ok = !failed_ && std::fflush(file_) == 0;
   ok = (std::fclose(file_) == 0) && ok;

@@ -62,7 +62,10 @@ class Run {
  private:
   int io_fail(const std::string& path, const std::string& err) {
     print_diagnostics(diags_, *sm_, o_);
-    std::cerr << fmt::format("scenec: error: cannot write \"{}\": {}\n", path, err);
+    if (path.empty() || path == "-")
+      std::cerr << fmt::format("scenec: error: cannot write standard output: {}\n", err);
+    else
+      std::cerr << fmt::format("scenec: error: cannot write \"{}\": {}\n", path, err);
     return kExitIo;
   }
   int done() {

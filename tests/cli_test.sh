@@ -304,5 +304,27 @@ cmp -s <(grep -v '^#' "$tmp/d4.pbrt") <(grep -v '^#' "$tmp/d4b.pbrt") && pass=$(
 cmp -s "$tmp/a.pbrt" "$tmp/d0.pbrt" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: --digits 0 is not the default"; }
 ! cmp -s "$tmp/a.pbrt" "$tmp/d4.pbrt" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: --digits 4 changed nothing"; }
 check digits-range 2 "$scenec" "$scene" --to pbrt-v4 --digits 40
+# What goes to standard output must arrive: with it full (/dev/full) or closed, a run is exit 3
+# and says so (it was exit 0, the scene lost: the buffer's flush was not checked).
+stdout_fails() {  # stdout_fails NAME full|closed COMMAND...
+  local name=$1 how=$2 text="Bad file descriptor"
+  shift 2
+  if [ "$how" = full ]; then
+    text="No space left on device"
+    "$@" >/dev/full 2>"$tmp/out"
+  else
+    "$@" >&- 2>"$tmp/out"
+  fi
+  local got=$?
+  if [ "$got" -eq 3 ] && grep -q "cannot write standard output: .*$text" "$tmp/out"; then pass=$((pass + 1)); else
+    fail=$((fail + 1)); echo "FAIL $name: exit $got with standard output $how"; cat "$tmp/out"; fi
+}
+for how in full closed; do
+  if [ "$how" = full ] && [ ! -c /dev/full ]; then echo "cli: no /dev/full here: its 4 checks skipped"; continue; fi
+  stdout_fails "convert-stdout-$how" "$how" "$scenec" "$scene" --to pbrt-v4 -q
+  stdout_fails "emit-ir-stdout-$how" "$how" "$scenec" --emit-ir "$scene"
+  stdout_fails "diff-stdout-$how" "$how" "$scenec" diff "$scene" "$scene"
+  stdout_fails "help-stdout-$how" "$how" "$scenec" --help
+done
 echo "cli: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]
