@@ -32,8 +32,15 @@ bool OutputSink::open(const std::string& path, std::string& error) {
   // The output's folder is made if it is missing, as for every file written beside it (and
   // noted: a run that fails removes the folders it made).
   if (const auto dir = std::filesystem::path(path).parent_path(); !dir.empty()) make_output_folder(dir, ec);
-  tmp_path_ = path + ".scenec-tmp-" + std::to_string(::getpid());
-  file_ = std::fopen(tmp_path_.c_str(), "wb");
+  // A temporary name of our own: "x" (O_EXCL) never opens what is there already, so a file
+  // or a symlink found under the name we would pick (the pid is no secret) is neither
+  // written through nor removed; the next number is tried instead.
+  const std::string stem = path + ".scenec-tmp-" + std::to_string(::getpid());
+  for (int n = 0; n < 100 && !file_; ++n) {
+    tmp_path_ = n == 0 ? stem : stem + "-" + std::to_string(n);
+    file_ = std::fopen(tmp_path_.c_str(), "wbx");
+    if (!file_ && errno != EEXIST) break;
+  }
   if (!file_) {
     error = std::strerror(errno);
     return false;

@@ -304,6 +304,14 @@ cmp -s <(grep -v '^#' "$tmp/d4.pbrt") <(grep -v '^#' "$tmp/d4b.pbrt") && pass=$(
 cmp -s "$tmp/a.pbrt" "$tmp/d0.pbrt" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: --digits 0 is not the default"; }
 ! cmp -s "$tmp/a.pbrt" "$tmp/d4.pbrt" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: --digits 4 changed nothing"; }
 check digits-range 2 "$scenec" "$scene" --to pbrt-v4 --digits 40
+# A symlink (or file) already under the temporary name scenec would pick (the pid is no
+# secret) is neither written through nor removed: the file it points at kept its bytes.
+mkdir -p "$tmp/planted"
+echo keep >"$tmp/planted/victim"
+( ln -s victim "$tmp/planted/out.pbrt.scenec-tmp-$BASHPID"; exec "$scenec" "$scene" --to pbrt-v4 -q -o "$tmp/planted/out.pbrt" )
+if [ $? -eq 0 ] && [ "$(cat "$tmp/planted/victim")" = keep ] && grep -q '^WorldBegin' "$tmp/planted/out.pbrt" &&
+  [ "$(find "$tmp/planted" -name '*scenec-tmp*' -type l | wc -l)" -eq 1 ]; then pass=$((pass + 1)); else
+  fail=$((fail + 1)); echo "FAIL: a planted temporary name was written through (victim: $(cat "$tmp/planted/victim" | head -c 40))"; fi
 # What goes to standard output must arrive: with it full (/dev/full) or closed, a run is exit 3
 # and says so (it was exit 0, the scene lost: the buffer's flush was not checked).
 stdout_fails() {  # stdout_fails NAME full|closed COMMAND...
