@@ -23,7 +23,8 @@ if(SCENEC_SANITIZE)
   set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O0 -g1 -DNDEBUG")
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
-  add_compile_definitions(SCENEC_FREE_AT_EXIT)
+  # ir/name_index.hpp checks every answer against the linear search.
+  add_compile_definitions(SCENEC_FREE_AT_EXIT SCENEC_CHECK_NAME_INDEX)
 endif()
 # libFuzzer (tests/fuzz/run.sh, with clang): coverage for every file, the sanitizers, and
 # the fuzz_<target> binaries (tests/CMakeLists.txt).

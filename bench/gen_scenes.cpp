@@ -5,8 +5,11 @@
 //   objs    a Mitsuba 3 scene of ~SIZE MB of OBJ meshes, written next to it (OUT-N.obj):
 //           the meshes a conversion from Mitsuba reads itself (issue #5: only the largest
 //           may be held at once).
+//   names   pbrt-v4: N named materials, media and objects, each used by name (NamedMaterial,
+//           MediumInterface, ObjectInstance): name lookups (bench/names.sh);
+//   refs    Mitsuba 0.6: N mixturebsdfs, each referring to the one before by id.
 // Usage: gen_scenes meshes OUT.pbrt [SIZE_MB=300] | gen_scenes blocks OUT.pbrt [N=100000]
-//        | gen_scenes objs OUT.xml [SIZE_MB=100]
+//        | gen_scenes objs OUT.xml [SIZE_MB=100] | gen_scenes names OUT.pbrt [N] | gen_scenes refs OUT.xml [N]
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -122,11 +125,32 @@ void objs(std::FILE* f, const std::string& out, double size_mb) {
   std::fputs("</scene>\n", f);
 }
 
+void names(std::FILE* f, long n) {
+  std::fputs("WorldBegin\n", f);
+  for (long i = 0; i < n; ++i) {
+    std::fprintf(f, "MakeNamedMaterial \"m%ld\" \"string type\" \"diffuse\"\n", i);
+    std::fprintf(f, "MakeNamedMedium \"v%ld\" \"string type\" \"homogeneous\"\n", i);
+    std::fprintf(f, "ObjectBegin \"o%ld\"\nShape \"sphere\"\nObjectEnd\n", i);
+  }
+  for (long i = 0; i < n; ++i)
+    std::fprintf(f, "AttributeBegin\nNamedMaterial \"m%ld\"\nMediumInterface \"v%ld\" \"\"\nTranslate %ld 0 0\n"
+                    "ObjectInstance \"o%ld\"\nShape \"sphere\"\nAttributeEnd\n", i, i, i, i);
+}
+
+void refs(std::FILE* f, long n) {
+  std::fputs("<scene version=\"0.6.0\">\n<bsdf type=\"diffuse\" id=\"b0\"/>\n", f);
+  for (long i = 1; i < n; ++i)
+    std::fprintf(f, "<bsdf type=\"mixturebsdf\" id=\"b%ld\"><string name=\"weights\" value=\"0.5, 0.5\"/>"
+                    "<ref id=\"b%ld\"/><ref id=\"b0\"/></bsdf>\n", i, i - 1);
+  std::fprintf(f, "<shape type=\"sphere\"><ref id=\"b%ld\"/></shape>\n</scene>\n", n - 1);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: gen_scenes meshes OUT [SIZE_MB] | gen_scenes blocks OUT [N] | gen_scenes objs OUT.xml [SIZE_MB]\n");
+    std::fprintf(stderr, "usage: gen_scenes meshes OUT [SIZE_MB] | gen_scenes blocks OUT [N] | gen_scenes objs OUT.xml [SIZE_MB]"
+                         " | gen_scenes names OUT [N] | gen_scenes refs OUT.xml [N]\n");
     return 2;
   }
   std::FILE* f = std::fopen(argv[2], "wb");
@@ -135,6 +159,8 @@ int main(int argc, char** argv) {
   if (kind == "meshes") meshes(f, argc > 3 ? std::atof(argv[3]) : 300);
   else if (kind == "blocks") blocks(f, argc > 3 ? std::atol(argv[3]) : 100000);
   else if (kind == "objs") objs(f, argv[2], argc > 3 ? std::atof(argv[3]) : 100);
+  else if (kind == "names") names(f, argc > 3 ? std::atol(argv[3]) : 100000);
+  else if (kind == "refs") refs(f, argc > 3 ? std::atol(argv[3]) : 100000);
   else { std::fprintf(stderr, "unknown kind %s\n", argv[1]); return 2; }
   std::fclose(f);
   return 0;

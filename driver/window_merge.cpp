@@ -1,5 +1,7 @@
 #include "driver/window_merge.hpp"
 
+#include "ir/name_index.hpp"
+
 namespace scenec {
 
 void WindowMerge::materials_moved(const std::vector<uint32_t>& old_to_new) {
@@ -29,10 +31,14 @@ void WindowMerge::add(Scene& w) {
   std::vector<uint32_t> textures(w.textures.size(), kNone), materials(w.materials.size(), kNone),
       media(w.media.size(), kNone), objects(w.objects.size(), kNone), area_lights(w.area_lights.size(), kNone),
       lights(w.lights.size(), kNone), shapes(w.shapes.size(), kNone), instances(w.instances.size(), kNone);
+  // Every window carries the definitions in scope: found by name in what this loop only
+  // appends to.
+  NameIndex<Texture> merged_textures(m.textures);
+  NameIndex<Material> merged_materials(m.materials);
   for (size_t i = 0; i < w.textures.size(); ++i) {
     Texture& t = w.textures[i];
     if (t.carried) {
-      textures[i] = m.find_texture(t.name);
+      textures[i] = merged_textures.find(t.name);
       continue;
     }
     textures[i] = uint32_t(m.textures.size());
@@ -41,7 +47,7 @@ void WindowMerge::add(Scene& w) {
   for (size_t i = 0; i < w.materials.size(); ++i) {
     Material& mat = w.materials[i];
     if (mat.carried) {
-      materials[i] = mat.named() ? m.find_material(mat.name) : i < material_of_.size() ? material_of_[i] : kNone;
+      materials[i] = mat.named() ? merged_materials.find(mat.name) : i < material_of_.size() ? material_of_[i] : kNone;
       if (materials[i] != kNone) continue;
       mat.carried = false;  // not found (cannot happen): kept, so that its shapes keep it
     }
@@ -65,10 +71,11 @@ void WindowMerge::add(Scene& w) {
     if (sh.material != kNone) sh.material = sh.material < materials.size() ? materials[sh.material] : kNone;
     if (sh.area_light != kNone) sh.area_light = sh.area_light < area_lights.size() ? area_lights[sh.area_light] : kNone;
   };
+  NameIndex<ObjectDef> merged_objects(m.objects);
   for (size_t i = 0; i < w.objects.size(); ++i) {
     ObjectDef& od = w.objects[i];
     if (od.carried) {
-      objects[i] = m.find_object(od.name);
+      objects[i] = merged_objects.find(od.name);
       continue;
     }
     for (Shape& sh : od.shapes) remap_shape(sh);

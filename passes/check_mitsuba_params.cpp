@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "ir/name_index.hpp"
 #include "passes/mitsuba_plugins.hpp"
 #include "passes/pbrt_schema.hpp"
 #include "passes/plugin_walk.hpp"
@@ -9,13 +10,21 @@
 namespace scenec {
 namespace {
 
+// The scene's objects by name: the pass looks up every reference, and renames none.
+struct ObjectNames {
+  NameIndex<Material> materials;
+  NameIndex<Medium> media;
+  NameIndex<Texture> textures;
+  explicit ObjectNames(const Scene& s) : materials(s.materials), media(s.media), textures(s.textures) {}
+};
+
 // The object kind a parameter refers to ("texture", "bsdf", "medium"), or "" for a value.
-std::string_view object_kind(const Scene& s, const Param& p) {
+std::string_view object_kind(ObjectNames& names, const Param& p) {
   if (p.type == ParamType::Texture) return "texture";
   if (p.spelled_type != "ref" || p.strings.empty()) return {};
-  if (s.find_material(p.strings[0]) != kNone) return "bsdf";
-  if (s.find_medium(p.strings[0])) return "medium";
-  if (s.find_texture(p.strings[0]) != kNone) return "texture";
+  if (names.materials.find(p.strings[0]) != kNone) return "bsdf";
+  if (names.media.find(p.strings[0]) != kNone) return "medium";
+  if (names.textures.find(p.strings[0]) != kNone) return "texture";
   return "object";
 }
 
@@ -32,13 +41,14 @@ bool reads(const PluginSchema& schema, const Param& p, std::string_view kind) {
 }  // namespace
 
 void check_mitsuba_params(Scene& scene, Dialect version, DiagnosticEngine& diags, UnreadProperty what) {
+  ObjectNames names(scene);
   auto check = [&](PluginCategory c, Plugin& p, std::string_view tag) {
     if (p.type.empty() || p.carried) return;
     const PluginSchema* schema = find_plugin_schema(version, mitsuba_category(c), p.type);
     if (!schema) return;  // a plugin that reads nothing, or one the version lacks (reported elsewhere)
     auto& items = p.params.items();
     for (auto it = items.begin(); it != items.end();) {
-      if (reads(*schema, *it, object_kind(scene, *it))) {
+      if (reads(*schema, *it, object_kind(names, *it))) {
         ++it;
         continue;
       }

@@ -12,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include "ir/name_index.hpp"
 #include "ir/number_format.hpp"
 #include "passes/plugin_edit.hpp"
 
@@ -100,11 +101,11 @@ class Converter {
   // pbrt reads bump maps and alpha from float textures, Mitsuba from any: the name of a
   // float copy of texture `name` (made once, printed right after it); "" if there is none.
   std::string float_texture(const std::string& name) {
-    const uint32_t ti = s_.find_texture(name);
+    const uint32_t ti = textures_.find(name);
     if (ti == kNone) return {};
     if (s_.textures[ti].cls == Texture::Class::Float) return name;
     const std::string copy = name + "_float";
-    if (s_.find_texture(copy) == kNone) {
+    if (textures_.find(copy) == kNone) {
       Texture f = s_.textures[ti];
       f.cls = Texture::Class::Float;
       f.name = copy;
@@ -134,6 +135,11 @@ class Converter {
   void medium(Medium& m);
   int width_ = 768, height_ = 576;  // Mitsuba's film defaults
   Scene& s_;
+  // Materials and textures by name: the conversion looks names up per material, mix operand
+  // and shape, and only appends until the twosided wrappers hand their names over at the
+  // end of run() (which searches the renamed scene itself).
+  NameIndex<Material> materials_{s_.materials};
+  NameIndex<Texture> textures_{s_.textures};
   DiagnosticEngine& d_;
 };
 
@@ -536,10 +542,10 @@ void Converter::material(uint32_t index) {
   } else if (t == "coating" || t == "roughcoating") {
     // A dielectric coat: coateddiffuse over a diffuse base, coatedconductor over a conductor.
     auto inner_name = in.str({"bsdf"});
-    uint32_t inner = inner_name ? s_.find_material(*inner_name) : kNone;
+    uint32_t inner = inner_name ? materials_.find(*inner_name) : kNone;
     for (int guard = 0; inner != kNone && s_.materials[inner].type == "twosided" && guard < 8; ++guard) {
       auto n = s_.materials[inner].params.get_string("bsdf");
-      inner = n ? s_.find_material(*n) : kNone;
+      inner = n ? materials_.find(*n) : kNone;
     }
     const std::string base = inner == kNone ? "" : s_.materials[inner].type;
     const float coat_eta = float(eta(1.5046));
@@ -611,12 +617,12 @@ void Converter::material(uint32_t index) {
       if (q.type == ParamType::String && q.spelled_type == "ref" && inner_name.empty()) inner_name = q.strings[0];
       if (q.type == ParamType::Texture && !q.strings.empty()) tex = q.strings[0];
     }
-    uint32_t inner = inner_name.empty() ? kNone : s_.find_material(inner_name);
+    uint32_t inner = inner_name.empty() ? kNone : materials_.find(inner_name);
     for (int guard = 0; inner != kNone && s_.materials[inner].type == "twosided" && guard < 8; ++guard) {
       auto n = s_.materials[inner].params.get_string("bsdf");
-      inner = n ? s_.find_material(*n) : kNone;
+      inner = n ? materials_.find(*n) : kNone;
     }
-    const uint32_t ti = tex.empty() ? kNone : s_.find_texture(tex);
+    const uint32_t ti = tex.empty() ? kNone : textures_.find(tex);
     if (inner == kNone || ti == kNone) {
       d_.warning(Group::Unsupported, m.loc, t, fmt::format("{} without a texture and a BSDF: dropped", t));
       m.type = "twosided";
@@ -1052,7 +1058,7 @@ void Converter::run() {
       for (int guard = 0; i != kNone && s_.materials[i].type == "twosided" && guard < 8; ++guard) {
         if (mask_of[i]) a = mask_of[i];
         auto inner = s_.materials[i].params.get_string("bsdf");
-        i = inner ? s_.find_material(*inner) : kNone;
+        i = inner ? materials_.find(*inner) : kNone;
       }
       r = {i, a};
     }
@@ -1080,7 +1086,7 @@ void Converter::run() {
     if (s_.materials[k].type == "mix")
       if (Param* ops = s_.materials[k].params.find("materials"))
         for (size_t j = 0; j < ops->strings.size(); ++j)
-          if (uint32_t i = resolve(s_.find_material(ops->strings[j])); i != kNone) mix_operands.push_back({k, j, i});
+          if (uint32_t i = resolve(materials_.find(ops->strings[j])); i != kNone) mix_operands.push_back({k, j, i});
   for (auto& sh : s_.shapes) {
     bool two = sh.material != kNone && s_.materials[sh.material].type == "twosided";
     if (sh.material != kNone && !two && s_.materials[sh.material].type != "interface")

@@ -16,6 +16,7 @@
 #include <fmt/format.h>
 
 #include "ir/matrix_param.hpp"
+#include "ir/name_index.hpp"
 #include "passes/plugin_edit.hpp"
 #include "passes/roughness.hpp"
 
@@ -121,6 +122,15 @@ class Converter {
   void medium(Medium& m);
 
   Scene& s_;
+  // Definitions by name: looked up per shape and material. The pass appends (wrappers,
+  // masks) and names only unnamed materials ("material_N"), which no lookup asks for.
+  NameIndex<Material> materials_{s_.materials};
+  NameIndex<Texture> textures_{s_.textures};
+  NameIndex<Medium> media_{s_.media};
+  const Medium* find_medium(std::string_view name) {
+    const uint32_t i = media_.find(name);
+    return i == kNone ? nullptr : &s_.media[i];
+  }
   DiagnosticEngine& d_;
   bool from_v3_;  // environment maps are equirectangular already
   int width_ = 1280, height_ = 720;  // pbrt-v4's film defaults
@@ -608,7 +618,7 @@ void Converter::material(uint32_t index) {
   // A bump map: Mitsuba's bumpmap BSDF around the BSDF (inside the twosided wrapper).
   std::string bump_texture;
   if (const Param* d = in.get("displacement")) {
-    const uint32_t t = d->type == ParamType::Texture && !d->strings.empty() ? s_.find_texture(d->strings[0]) : kNone;
+    const uint32_t t = d->type == ParamType::Texture && !d->strings.empty() ? textures_.find(d->strings[0]) : kNone;
     if (t != kNone && !s_.textures[t].type.empty() && wrap) {
       bump_texture = d->strings[0];
       d_.warning(Group::Approximated, d->loc, "displacement",
@@ -743,12 +753,12 @@ void Converter::shape(Shape& sh) {
     opacity.looked_up = false;
     if (a->type == ParamType::Float && !a->floats.empty()) key = fmt::format("{}", a->floats[0]);
     else if (a->type == ParamType::Texture && !a->strings.empty()) {
-      const uint32_t t = s_.find_texture(a->strings[0]);
+      const uint32_t t = textures_.find(a->strings[0]);
       if (t != kNone && !s_.textures[t].type.empty()) key = a->strings[0];  // else it did not convert (reported)
     }
     if (!key.empty() && sh.material != kNone) {
       const std::string name = fmt::format("{}_mask_{}", s_.materials[sh.material].name, key);
-      uint32_t mi = s_.find_material(name);
+      uint32_t mi = materials_.find(name);
       if (mi == kNone) {
         Material mask;
         mask.type = "mask";
@@ -786,7 +796,7 @@ void Converter::shape(Shape& sh) {
   sh.reverse_orientation = false;
   // MediumInterface: Mitsuba's interior and exterior; a medium that did not convert is gone.
   for (std::string* name : {&sh.inside_medium, &sh.outside_medium}) {
-    const Medium* md = name->empty() ? nullptr : s_.find_medium(*name);
+    const Medium* md = name->empty() ? nullptr : find_medium(*name);
     if (!name->empty() && (!md || md->type.empty())) name->clear();
   }
   report_unused(sh, d_, "shape");
@@ -941,7 +951,7 @@ void Converter::run() {
   auto fix_refs = [&](Plugin& p) {
     for (auto& q : p.params.items())
       if (q.type == ParamType::Texture && !q.strings.empty()) {
-        uint32_t t = s_.find_texture(q.strings[0]);
+        uint32_t t = textures_.find(q.strings[0]);
         if (t != kNone && s_.textures[t].type.empty()) {
           auto c = constant_of_.find(q.strings[0]);
           q.strings.clear();
@@ -965,7 +975,7 @@ void Converter::run() {
   for (auto& a : s_.area_lights) area_light(a);
   for (auto& l : s_.lights) light(l);
   if (s_.render.camera && !s_.render.camera->medium.empty()) {
-    const Medium* md = s_.find_medium(s_.render.camera->medium);
+    const Medium* md = find_medium(s_.render.camera->medium);
     if (!md || md->type.empty()) s_.render.camera->medium.clear();
   }
   // Mitsuba's path integrator ignores media; pbrt scenes with media use volpath.

@@ -31,6 +31,7 @@ add_executable(scenec_tests
   unit/diff_test.cpp
   unit/joining_thread_test.cpp
   unit/chunked_vector_test.cpp
+  unit/name_index_test.cpp
   unit/exr_header_test.cpp
 )
 target_link_libraries(scenec_tests PRIVATE scenec_test_support doctest::doctest OpenEXR::OpenEXR JPEG::JPEG ${STB_LIBRARY})

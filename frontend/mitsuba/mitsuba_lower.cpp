@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "frontend/mitsuba/xml_values.hpp"
+#include "ir/name_index.hpp"
 #include "ir/matrix_param.hpp"
 #include "ir/number_format.hpp"
 
@@ -199,15 +200,15 @@ class Lowerer {
       if (c.tag == "ref") {
         std::string target = attr(c, "id");
         if (shape && is_material_ref(target)) {
-          shape->material = s_.find_material(target);
+          shape->material = materials_.find(target);
           continue;
         }
         const std::string rname = attr(c, "name");
-        if (shape && (rname == "interior" || rname == "exterior") && s_.find_medium(target)) {
+        if (shape && (rname == "interior" || rname == "exterior") && media_.find(target) != kNone) {
           (rname == "exterior" ? shape->outside_medium : shape->inside_medium) = target;
           continue;
         }
-        if (s_.find_texture(target) != kNone) {  // the same parameter a nested <texture> gives
+        if (textures_.find(target) != kNone) {  // the same parameter a nested <texture> gives
           p.params.add(ParamList::make_texture(rname, target, c.loc));
           continue;
         }
@@ -271,7 +272,7 @@ class Lowerer {
     }
   }
 
-  bool is_material_ref(const std::string& id) const { return s_.find_material(id) != kNone; }
+  bool is_material_ref(const std::string& id) { return materials_.find(id) != kNone; }
 
   void add_ref(Plugin& p, const std::string& name, const std::string& target, SourceLoc loc) {
     p.params.add(ParamList::make_ref(name, target, loc));
@@ -295,7 +296,7 @@ class Lowerer {
     s_.order.push_back({EntityRef::Kind::Texture, uint32_t(s_.textures.size() - 1)});
   }
   void medium(const XmlNode& n, const std::string& name) {
-    if (s_.find_medium(name)) return;
+    if (media_.find(name) != kNone) return;
     Medium m;
     m.name = name;
     Medium* outer = medium_;
@@ -322,7 +323,7 @@ class Lowerer {
       c.camera_to_world = AnimatedTransform(to_world.start * flip, to_world.end() * flip);
       // <ref name="exterior" id="..."/>: the medium the camera sits in.
       for (auto it = c.params.items().begin(); it != c.params.items().end(); ++it)
-        if (it->name == "exterior" && it->spelled_type == "ref" && !it->strings.empty() && s_.find_medium(it->strings[0])) {
+        if (it->name == "exterior" && it->spelled_type == "ref" && !it->strings.empty() && media_.find(it->strings[0]) != kNone) {
           c.medium = it->strings[0];
           c.params.items().erase(it);
           break;
@@ -399,6 +400,10 @@ class Lowerer {
 
   const XmlScene& x_;
   Scene& s_;
+  // The scene's definitions by name: every <ref> is looked up, and lowering only appends.
+  NameIndex<Material> materials_{s_.materials};
+  NameIndex<Texture> textures_{s_.textures};
+  NameIndex<Medium> media_{s_.media};
   DiagnosticEngine& d_;
   const SourceManager* sm_;
   size_t top_index_ = 0;

@@ -259,7 +259,7 @@ void Parser::execute() {
       m.type = *t;
       m.params.erase("type");
       m.medium_to_world = g.ctm;
-      if (scene_.find_medium(m.name))
+      if (medium_names_.find(m.name) != kNone)
         diags_.warning(Group::Redefinition, l, m.name, fmt::format("medium \"{}\" is defined again; the new one replaces it", m.name));
       scene_.media.push_back(std::move(m));
       order(EntityRef::Kind::Medium, scene_.media.size() - 1);
@@ -269,7 +269,7 @@ void Parser::execute() {
       g.inside_medium = strings_[0];
       g.outside_medium = strings_.size() > 1 ? strings_[1] : strings_[0];
       for (size_t i = 0; i < strings_.size(); ++i)
-        if (!strings_[i].empty() && !scene_.find_medium(strings_[i]))
+        if (!strings_[i].empty() && medium_names_.find(strings_[i]) == kNone)
           diags_.error(Group::Invalid, string_locs_.size() > i ? string_locs_[i] : l, strings_[i],
                        fmt::format("medium \"{}\" is not defined", strings_[i]));
       return;
@@ -308,7 +308,7 @@ void Parser::execute() {
       }
       push_state(BlockKind::Object, l);
       std::string name = strings_[0];
-      if (scene_.find_object(name) != kNone) {
+      if (object_names_.find(name) != kNone) {
         diags_.warning(Group::Redefinition, string_locs_[0], name,
                        fmt::format("object \"{}\" is defined again; later instances use the new one", name));
       }
@@ -331,7 +331,7 @@ void Parser::execute() {
         diags_.error(Group::Invalid, l, "ObjectInstance", "ObjectInstance inside an ObjectBegin block");
         return;
       }
-      uint32_t o = scene_.find_object(strings_[0]);
+      uint32_t o = object_names_.find(strings_[0]);
       if (o == kNone) {
         diags_.error(Group::Invalid, string_locs_[0], strings_[0], fmt::format("object \"{}\" is not defined", strings_[0]));
         return;
@@ -392,9 +392,9 @@ void Parser::execute() {
           diags_.warning(Group::Invalid, l, name,
                          fmt::format("named material \"{}\" has no \"string type\" (pbrt reads it as no material)", name));
         m.name = name;
-        if (scene_.find_material(name) != kNone) {
+        if (material_names_.find(name) != kNone) {
           diags_.warning(Group::Redefinition, l, name, fmt::format("named material \"{}\" is defined again", name));
-          m.name = unused_name(name, [&](const std::string& n) { return scene_.find_material(n) != kNone; });
+          m.name = unused_name(name, [&](const std::string& n) { return material_names_.find(n) != kNone; });
         }
       }
       // Mix operands name other materials: point them at the unique names in scope.
@@ -474,7 +474,7 @@ void Parser::execute() {
       m.name = strings_[0];
       m.type = strings_[1];
       m.medium_to_world = g.ctm;
-      if (scene_.find_medium(m.name))
+      if (medium_names_.find(m.name) != kNone)
         diags_.warning(Group::Redefinition, l, m.name, fmt::format("volume \"{}\" is defined again; the new one replaces it", m.name));
       scene_.media.push_back(std::move(m));
       order(EntityRef::Kind::Medium, scene_.media.size() - 1);
@@ -484,7 +484,7 @@ void Parser::execute() {
     case Directive::Interior:
       world_only(l);
       // LuxRender's "" (or an undefined name) is the world's default volume.
-      if (!strings_[0].empty() && !scene_.find_medium(strings_[0]))
+      if (!strings_[0].empty() && medium_names_.find(strings_[0]) == kNone)
         diags_.error(Group::Invalid, string_locs_.empty() ? l : string_locs_[0], strings_[0],
                      fmt::format("volume \"{}\" is not defined", strings_[0]));
       (directive_ == Directive::Exterior ? g.outside_medium : g.inside_medium) = strings_[0];

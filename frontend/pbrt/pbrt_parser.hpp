@@ -10,6 +10,7 @@
 #include "frontend/pbrt/pbrt_directives.hpp"
 #include "frontend/pbrt/pbrt_frontend.hpp"
 #include "frontend/pbrt/pbrt_version.hpp"
+#include "ir/name_index.hpp"
 
 namespace scenec::pbrt {
 
@@ -91,6 +92,12 @@ class Parser {
   void order(EntityRef::Kind k, size_t index) { scene_.order.push_back({k, uint32_t(index)}); }
 
   Scene& scene_;
+  // Definitions by name: every MakeNamedMaterial, MediumInterface and ObjectInstance looks
+  // one up (a linear search each made parsing quadratic). The parser only appends to them;
+  // a new window starts them again (hand_over_window).
+  NameIndex<Material> material_names_{scene_.materials};
+  NameIndex<Medium> medium_names_{scene_.media};
+  NameIndex<ObjectDef> object_names_{scene_.objects};
   SourceManager& sm_;
   DiagnosticEngine& diags_;
   const FrontendOptions& opts_;

@@ -77,6 +77,9 @@ void Parser::hand_over_window(Dialect d) {
   scene_.dialect = d;
   opts_.windows->window(scene_);
   scene_ = std::move(next);
+  material_names_.reset();
+  medium_names_.reset();
+  object_names_.reset();
 
   gs_.materials.remap(materials);
   gs_.float_textures.remap(textures);
