@@ -12,22 +12,12 @@ prefix=$1
 # the SIMD start-up; none is in the C decoder.
 version=2.1.5
 sha256=254f3642b04e309fee775123133c6464181addc150499561020312ec61c1bf7c
-installed=$(dpkg-query -W -f='${Version}' libjpeg62-turbo-dev 2>/dev/null || true)
-case "$installed" in
-  1:"$version"-*) ;;
-  *) echo "build_libjpeg: libjpeg62-turbo-dev is '${installed:-not installed}', not $version: fuzzing with Debian's own" >&2
-     exit 1 ;;
-esac
+source "$(dirname "$0")/debian_source.sh"
+debian_dev_is build_libjpeg libjpeg62-turbo-dev "$version" || exit 1
 [ -f "$prefix/lib/libjpeg.a" ] && exit 0
 work="$prefix.src"
-mkdir -p "$work"
-tarball="$work/libjpeg-turbo_$version.orig.tar.gz"
-if ! echo "$sha256  $tarball" | sha256sum -c --status 2>/dev/null; then
-  curl -fsSL -o "$tarball" "http://deb.debian.org/debian/pool/main/libj/libjpeg-turbo/libjpeg-turbo_$version.orig.tar.gz"
-  echo "$sha256  $tarball" | sha256sum -c --status || { echo "build_libjpeg: $tarball: wrong SHA-256" >&2; exit 1; }
-fi
 rm -rf "$work/libjpeg-turbo-$version"
-tar -xzf "$tarball" -C "$work"
+debian_source build_libjpeg libj/libjpeg-turbo "libjpeg-turbo_$version.orig.tar.gz" "$sha256" "$work" || exit 1
 # The same instrumentation as our own code in build-fuzz (CMakeLists.txt, SCENEC_FUZZ).
 # Without SIMD: the sanitizers cannot see into assembly, so the C paths (IDCT, upsampling,
 # colour conversion) are fuzzed in its place; Huffman decoding and markers are C in both.

@@ -11,22 +11,12 @@ prefix=$1
 # SHA-256 its .dsc lists (the .debian.tar.xz has no patches).
 version=3.1.5
 sha256=93925805c1fc4f8162b35f0ae109c4a75344e6decae5a240afdfce25f8a433ec
-installed=$(dpkg-query -W -f='${Version}' libopenexr-dev 2>/dev/null || true)
-case "$installed" in
-  "$version"-*) ;;
-  *) echo "build_openexr: libopenexr-dev is '${installed:-not installed}', not $version: fuzzing with Debian's own" >&2
-     exit 1 ;;
-esac
+source "$(dirname "$0")/debian_source.sh"
+debian_dev_is build_openexr libopenexr-dev "$version" || exit 1
 [ -f "$prefix/lib/cmake/OpenEXR/OpenEXRConfig.cmake" ] && exit 0
 work="$prefix.src"
-mkdir -p "$work"
-tarball="$work/openexr_$version.orig.tar.gz"
-if ! echo "$sha256  $tarball" | sha256sum -c --status 2>/dev/null; then
-  curl -fsSL -o "$tarball" "http://deb.debian.org/debian/pool/main/o/openexr/openexr_$version.orig.tar.gz"
-  echo "$sha256  $tarball" | sha256sum -c --status || { echo "build_openexr: $tarball: wrong SHA-256" >&2; exit 1; }
-fi
 rm -rf "$work/openexr-$version"
-tar -xzf "$tarball" -C "$work"
+debian_source build_openexr o/openexr "openexr_$version.orig.tar.gz" "$sha256" "$work" || exit 1
 # The same instrumentation as our own code in build-fuzz (CMakeLists.txt, SCENEC_FUZZ).
 flags="-g -O1 -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 CC=clang CXX=clang++ cmake -S "$work/openexr-$version" -B "$work/build" -G Ninja \
