@@ -63,7 +63,7 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
                       "--mesh-format=inline: a Mitsuba scene's meshes are written as PLY files (inlining them is not done yet)");
     });
   } else if (o.mesh_format == "inline" && per_window) {
-    pm.add("inline-ply-meshes", [dir = input.parent_path(), reads](PassContext& c) {
+    pm.add("inline-ply-meshes", [dir = folder_of(input), reads](PassContext& c) {
       inline_ply_meshes(c, dir, [reads](const std::string& path, MeshAsset& m, std::string& err) {
         if (!reads.allows(path)) return (err = reads.refusal(path, path), false);
         PlyMesh mesh;
@@ -213,7 +213,7 @@ bool write_mesh_assets(const Scene& scene, const fs::path& out_dir, std::vector<
 }
 
 fs::path folder_of(const fs::path& file) {
-  fs::path dir = file.parent_path();
+  fs::path dir = reference_folder(file.string());
   return dir.empty() ? fs::path(".") : dir;
 }
 

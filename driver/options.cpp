@@ -65,7 +65,7 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
   std::string to, from, emit, diag_format = "text";
   std::vector<std::string> defines;
   std::string materials = "nearest";
-  app.add_option("input", o.input, "input scene file")->required();
+  app.add_option("input", o.input, "input scene file (- for standard input)")->required();
   app.add_option("-o,--output", o.output, "output file (default: standard output)");
   app.add_option("--to", to, std::string("target format: ") + kFormats);
   app.add_option("--from", from, std::string("source format, overriding detection: pbrt|") + kFormats);
@@ -148,6 +148,13 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
     std::cerr << "scenec: error: -o needs a file name (- for standard output)\n";
     return kExitUsage;
   }
+  if (o.output.size() > 1 && o.output.back() == '/') {  // it would be made a folder, then fail to be renamed into
+    std::cerr << fmt::format("scenec: error: -o {} names a folder; give the scene's file name\n", o.output);
+    return kExitUsage;
+  }
+  // `-` reads standard input, as compilers do: as a pipe (read once and kept), whose
+  // relative references resolve against the working folder.
+  if (o.input == "-") o.input = "/dev/stdin";
   for (auto& d : defines) {
     auto eq = d.find('=');
     if (eq == std::string::npos) {

@@ -82,6 +82,17 @@ std::shared_ptr<FileBuffer> make_string_buffer(std::string text) {
   return std::make_shared<StringBuffer>(std::move(text));
 }
 
+std::filesystem::path reference_folder(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (path.rfind("/dev/", 0) == 0 || path.rfind("/proc/", 0) == 0) {
+    const fs::path real = fs::canonical(path, ec);  // `< scene.pbrt`: that file's folder
+    if (!ec && fs::is_regular_file(real, ec)) return real.parent_path();
+    return fs::current_path(ec);
+  }
+  return fs::path(path).parent_path();
+}
+
 LoadResult load_file(const std::string& path, uint64_t max_bytes, FileKind kind) {
   // Looked at before opening: opening a FIFO blocks until someone writes to it.
   struct stat st {};

@@ -1,6 +1,7 @@
 // The file table: every text the compiler read, with its inclusion chain, so that a
 // diagnostic can say file:line:col, show the line, and say where the file was included from.
 #pragma once
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -31,6 +32,10 @@ struct LoadResult {
 // one: "/dev/stdin" or a FIFO there would block, "/dev/zero" never end.
 enum class FileKind : uint8_t { Referenced, Named };
 LoadResult load_file(const std::string& path, uint64_t max_bytes = uint64_t(8) << 30, FileKind kind = FileKind::Referenced);
+// The folder a file's relative references resolve against: the one it is in (its path's
+// parent, empty for a bare name, as parent_path()). For standard input or a pipe (`-`, `/dev/stdin`, `<(...)`, which live in /dev or
+// /proc) it is the file redirected in, if it is one, else the working folder.
+std::filesystem::path reference_folder(const std::string& path);
 // A buffer that owns a string (tests, stdin, generated text).
 std::shared_ptr<FileBuffer> make_string_buffer(std::string text);
 

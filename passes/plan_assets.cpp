@@ -67,7 +67,7 @@ fs::path resolve_reference(const Scene& s, const AssetPlanOptions& o, const fs::
   for (const std::string& dir : s.search_paths)
     if (fs::is_regular_file(fs::path(dir) / w, ec)) return fs::absolute(fs::path(dir) / w, ec).lexically_normal();
   fs::path base = in_dir;
-  if (o.per_file_folders && o.sources && loc.valid()) base = absolute_folder(fs::path(o.sources->entry(loc.file).path).parent_path());
+  if (o.per_file_folders && o.sources && loc.valid()) base = absolute_folder(reference_folder(o.sources->entry(loc.file).path));
   return (base / w).lexically_normal();
 }
 

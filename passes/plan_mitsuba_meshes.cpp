@@ -27,7 +27,7 @@ void plan_mitsuba_meshes(PassContext& ctx, const SourceManager& sm, const std::s
     fs::path p(*file);
     if (p.is_relative()) {
       // Mitsuba's resolver: the <path> folders (latest first), then the file's own folder.
-      fs::path own = sh.loc.valid() ? fs::path(sm.entry(sh.loc.file).path).parent_path() / p : p;
+      fs::path own = sh.loc.valid() ? reference_folder(sm.entry(sh.loc.file).path) / p : p;
       std::error_code ec;
       fs::path found;
       for (const std::string& dir : s.search_paths)

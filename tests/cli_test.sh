@@ -40,6 +40,29 @@ check bad-flag 2 "$scenec" "$scene" --to pbrt-v4 -Wbogus
 contains bad-flag "unknown warning group 'bogus'"
 check missing 3 "$scenec" "$tmp/none.pbrt" --to pbrt-v4
 contains missing "cannot read"
+# `-` is standard input (pbrt and Mitsuba, told by content); -o with a trailing / names a folder.
+"$scenec" - --to pbrt-v4 -q <"$scene" >"$tmp/stdin.pbrt" 2>&1 && "$scenec" "$scene" --to pbrt-v4 -q -o "$tmp/file.pbrt" &&
+  diff <(tail -n +2 "$tmp/stdin.pbrt") <(tail -n +2 "$tmp/file.pbrt") >/dev/null && pass=$((pass + 1)) ||
+  { fail=$((fail + 1)); echo "FAIL: - as the input did not convert as the file does"; head -3 "$tmp/stdin.pbrt"; }
+printf '<scene version="3.0.0"><shape type="sphere"/></scene>\n' | "$scenec" - --to pbrt-v4 -q >"$tmp/out" 2>&1
+contains stdin-mitsuba 'Shape "sphere"'
+# A piped input's relative references resolve against the working folder, a redirected
+# file's against its own folder (they resolved against /dev, and were not found).
+mkdir -p "$tmp/pipe"
+printf 'Shape "sphere"\n' >"$tmp/pipe/inc.pbrt"
+printf 'WorldBegin\nInclude "inc.pbrt"\n' >"$tmp/pipe/main.txt"
+(cd "$tmp/pipe" && cat main.txt | "$scenec" - --to pbrt-v4 -q >"$tmp/out" 2>&1)
+contains stdin-include-from-working-folder 'Shape "sphere"'
+(cd / && "$scenec" - --to pbrt-v4 -q <"$tmp/pipe/main.txt" >"$tmp/out" 2>&1)
+contains stdin-redirect-include-from-its-folder 'Shape "sphere"'
+(cd "$tmp/pipe" && "$scenec" <(cat main.txt) --to pbrt-v4 -q >"$tmp/out" 2>&1)
+contains process-substitution-include 'Shape "sphere"'
+printf '<scene version="3.0.0"><shape type="sphere"/></scene>\n' >"$tmp/pipe/inc.xml"
+(cd "$tmp/pipe" && printf '<scene version="3.0.0"><include filename="inc.xml"/></scene>\n' | "$scenec" - --to pbrt-v4 -q >"$tmp/out" 2>&1)
+contains stdin-mitsuba-include 'Shape "sphere"'
+check output-trailing-slash 2 "$scenec" "$scene" --to pbrt-v4 -o "$tmp/new-folder/"
+contains output-trailing-slash-says 'names a folder; give the scene'"'"'s file name'
+[ ! -e "$tmp/new-folder" ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: -o folder/ made the folder"; }
 # A folder given as the input is an I/O error, not a format that cannot be told (exit 4).
 mkdir -p "$tmp/a-folder"
 check input-folder 3 "$scenec" "$tmp/a-folder" --to pbrt-v4

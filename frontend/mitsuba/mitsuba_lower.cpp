@@ -389,7 +389,7 @@ class Lowerer {
       // Mitsuba prepends the folder to its file resolver, relative to the file that says it.
       std::filesystem::path dir(attr(n, "value"));
       if (dir.is_relative() && n.loc.valid() && sm_)
-        dir = std::filesystem::path(sm_->entry(n.loc.file).path).parent_path() / dir;
+        dir = reference_folder(sm_->entry(n.loc.file).path) / dir;
       s_.search_paths.insert(s_.search_paths.begin(), dir.lexically_normal().string());
     } else if (n.tag == "null") {
       d_.note(Group::Unsupported, n.loc, n.tag, "<null> is not used yet");

@@ -197,8 +197,8 @@ class Loader {
     fs::path p(name);
     std::error_code ec;
     if (p.is_relative()) {
-      fs::path here = fs::path(sm_.entry(file).path).parent_path() / p;
-      fs::path main = fs::path(sm_.entry(0).path).parent_path() / p;
+      fs::path here = reference_folder(sm_.entry(file).path) / p;
+      fs::path main = reference_folder(sm_.entry(0).path) / p;
       p = fs::exists(here, ec) || !fs::exists(main, ec) ? here : main;
     }
     if (!o_.reads.allows(p)) {

@@ -132,7 +132,7 @@ bool Parser::run(uint32_t main_file) {
   main_file_ = main_file;
   std::error_code ec;
   fs::path p = fs::absolute(e.path, ec);
-  search_dir_ = p.parent_path().string();
+  search_dir_ = fs::absolute(reference_folder(e.path), ec).string();
   include_stack_.push_back(fs::weakly_canonical(p, ec).string());
   gs_.reset();
   try {
