@@ -93,6 +93,7 @@ class Converter {
   const Glass2Indices* glass2_ = nullptr;
   Glass2Indices own_glass2_;
   uint32_t current_ = 0;  // the material being converted
+  int halt_spp_ = 0;      // the film's haltspp: LuxRender's sample count (0: none given)
   void report_glass2_conflicts();
   void camera();
   void film();
@@ -164,6 +165,7 @@ void Converter::film() {
   out.add(ParamList::make_int("yresolution", {int32_t(in.num({"yresolution"}).value_or(600))}, f.loc));
   if (const Param* c = in.get({"cropwindow"})) out.add(*c);
   out.add(ParamList::make_string("filename", {in.str({"filename"}).value_or("luxout") + ".exr"}, f.loc));
+  if (auto h = in.num({"haltspp"}); h && *h > 0) halt_spp_ = int(*h);
   if (f.type != "fleximage" && f.type != "multiimage")
     d_.warning(Group::Approximated, f.loc, f.type, fmt::format("film \"{}\" -> image", f.type));
   for (const Param& q : f.params.items())
@@ -195,25 +197,35 @@ void Converter::filter() {
 }
 
 void Converter::sampler() {
-  if (!s_.render.sampler) return;
+  // LuxRender samples until the film's haltspp (total samples per pixel) is reached, or for
+  // ever; its sampler's pixelsamples is a count per pass.
+  if (!s_.render.sampler) {
+    if (halt_spp_ > 0) {
+      s_.render.sampler = Plugin{"lowdiscrepancy", {}, {}};
+      s_.render.sampler->params.add(ParamList::make_int("pixelsamples", {halt_spp_}));
+    }
+    return;
+  }
   Plugin& p = *s_.render.sampler;
   In in{p.params};
   // The pixel sampler orders pixels; the noise, not the image, changes.
   in.consume({"pixelsampler", "noiseaware", "usecooldown"});
-  const int spp = int(in.num({"pixelsamples"}).value_or(4));
+  const int per_pass = int(in.num({"pixelsamples"}).value_or(4));
   if (p.type == "lowdiscrepancy" || p.type == "random") {
     p.params = ParamList();
-    p.params.add(ParamList::make_int("pixelsamples", {spp}, p.loc));
+    p.params.add(ParamList::make_int("pixelsamples", {halt_spp_ > 0 ? halt_spp_ : per_pass}, p.loc));
     return;
   }
   // Progressive samplers run until stopped; pbrt needs a sample count.
+  const int spp = halt_spp_ > 0 ? halt_spp_ : 64;
   d_.warning(Group::Approximated, p.loc, p.type,
-             fmt::format("sampler \"{}\" -> sobol with 64 samples per pixel (LuxRender samples until it is stopped)", p.type));
+             halt_spp_ > 0 ? fmt::format("sampler \"{}\" -> sobol with the film's haltspp, {} samples per pixel: the same image, other noise", p.type, spp)
+                           : fmt::format("sampler \"{}\" -> sobol with 64 samples per pixel (LuxRender samples until it is stopped)", p.type));
   in.consume({"maxconsecrejects", "largemutationprob", "mutationrange", "initsamples", "chainlength"});
   report_unused(p, d_, "sampler");
   p.type = "sobol";
   p.params = ParamList();
-  p.params.add(ParamList::make_int("pixelsamples", {64}, p.loc));
+  p.params.add(ParamList::make_int("pixelsamples", {spp}, p.loc));
 }
 
 void Converter::integrator() {

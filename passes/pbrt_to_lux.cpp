@@ -87,6 +87,24 @@ void Converter::options() {
     r.filter->params.add(ParamList::make_float("ywidth", {0.5f}));
   }
   if (!r.sampler) r.sampler = Plugin{"halton", {}, {}};
+  // The sample count: pbrt stops there, LuxRender at the film's haltspp (without it, never).
+  int spp = 16;
+  if (r.sampler) {
+    Plugin& p = *r.sampler;
+    In in{p.params};
+    spp = int(in.num({"pixelsamples"}).value_or(16));
+    if (p.type == "stratified")  // pbrt's stratified sampler counts xsamples x ysamples
+      spp = int(in.num({"xsamples"}).value_or(4) * in.num({"ysamples"}).value_or(4));
+    if (p.type != "lowdiscrepancy" && p.type != "random") {
+      d_.warning(Group::Approximated, p.loc, p.type,
+                 fmt::format("sampler \"{}\" -> lowdiscrepancy: the same image, other noise", p.type));
+      p.type = "lowdiscrepancy";
+    }
+    in.consume({"dimensions", "jitter", "xsamples", "ysamples"});
+    report_unused(p, d_, "sampler");
+    p.params = ParamList();
+    p.params.add(ParamList::make_int("pixelsamples", {spp}, p.loc));
+  }
   if (r.film) {
     Plugin& f = *r.film;
     In in{f.params};
@@ -98,6 +116,12 @@ void Converter::options() {
     if (size_t dot = name.rfind('.'); dot != std::string::npos) name.resize(dot);
     out.add(ParamList::make_string("filename", {name}, f.loc));
     out.add(ParamList::make_bool("write_exr", true, f.loc));
+    out.add(ParamList::make_int("haltspp", {spp}, f.loc));
+    // pbrt's image is in sRGB primaries with a D65 white; LuxRender's default is SMPTE-C.
+    out.add(ParamList::make_float("colorspace_red", {0.64f, 0.33f}, f.loc));
+    out.add(ParamList::make_float("colorspace_green", {0.3f, 0.6f}, f.loc));
+    out.add(ParamList::make_float("colorspace_blue", {0.15f, 0.06f}, f.loc));
+    out.add(ParamList::make_float("colorspace_white", {0.3127f, 0.329f}, f.loc));
     if (auto sc = in.num({"scale"}); sc && *sc != 1)
       d_.warning(Group::Unsupported, f.loc, "scale", "the film's scale has no LuxRender form (its tonemapping is its own): dropped");
     in.consume({"scale", "maxsampleluminance", "diagonal"});
@@ -109,20 +133,6 @@ void Converter::options() {
     In in{r.filter->params};
     in.consume({"xwidth", "ywidth", "alpha", "B", "C", "tau"});  // pbrt-v1's filters, as LuxRender's
     report_unused(*r.filter, d_, "filter");
-  }
-  if (r.sampler) {
-    Plugin& p = *r.sampler;
-    In in{p.params};
-    const int spp = int(in.num({"pixelsamples"}).value_or(16));
-    if (p.type != "lowdiscrepancy" && p.type != "random") {
-      d_.warning(Group::Approximated, p.loc, p.type,
-                 fmt::format("sampler \"{}\" -> lowdiscrepancy: the same image, other noise", p.type));
-      p.type = "lowdiscrepancy";
-    }
-    in.consume({"dimensions", "jitter", "xsamples", "ysamples"});
-    report_unused(p, d_, "sampler");
-    p.params = ParamList();
-    p.params.add(ParamList::make_int("pixelsamples", {spp}, p.loc));
   }
   if (!r.integrator) r.integrator = Plugin{"path", {}, {}};  // pbrt-v3's default
   {

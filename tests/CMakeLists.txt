@@ -64,3 +64,9 @@ if(SCENEC_FUZZ)
   endforeach()
 endif()
 add_test(NAME limits COMMAND bash ${CMAKE_SOURCE_DIR}/tests/limits_test.sh $<TARGET_FILE:scenec>)
+
+# The render comparison harness's helper (tests/render/): prepares scenes for comparison
+# renders and compares the images. The renders themselves need ../shared/refs.
+add_executable(render_tool render/render_tool.cpp render/prep_pbrt.cpp render/prep_mitsuba.cpp render/image_compare.cpp)
+target_link_libraries(render_tool PRIVATE scenec_frontend scenec_backend pugixml::pugixml)
+target_include_directories(render_tool PRIVATE ${CMAKE_SOURCE_DIR})

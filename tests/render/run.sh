@@ -1,0 +1,311 @@
+#!/usr/bin/env bash
+# The render comparison harness: a conversion is right when the converted scene, rendered in
+# the target's renderer, matches the source rendered in its own renderer within noise.
+#
+#   bash tests/render/run.sh --cases FILE [options]     the cases a file lists (cases/*.txt)
+#   bash tests/render/run.sh --all [options]            every entry scene of ../shared/corpus
+#                                                       and corpus/, to every other format
+#   bash tests/render/run.sh FORMAT SCENE [TARGETS]     one scene (TARGETS: a,b,c or all)
+# Options: --out DIR (default build/render), --res N (longer side, default 64), --spp N
+# (default 64), --timeout S (per render, default 300), --keep (keep every case's images,
+# not only the failures'), --report FILE.md (the results as a document, tests/render/report.sh).
+#
+# Per scene: a small copy is made (resolution and sample count only: tests/render/render_tool
+# prep), rendered twice in its own renderer with independent noise, converted by scenec, and
+# the conversion rendered twice in the target's renderer; render_tool compare gives the ratio
+# of the error to the joint noise floor and the luminance ratio. Results: OUT/results.tsv.
+# Exit code: 0 when every counted case passed or was reported approximated (and matched a
+# case file's expectation), 1 otherwise.
+set -u
+top=$(cd "$(dirname "$0")/../.." && pwd)
+refs=${SCENEC_REFS:-$top/../shared/refs}
+shared=$(cd "$top/.." && pwd)/shared
+scenec=${SCENEC:-$top/build/scenec}
+tool=${RENDER_TOOL:-$top/build/tests/render_tool}
+out=$top/build/render res=64 spp=64 limit=300 keep=0 report="" mode="" cases=""
+formats="pbrt-v3 pbrt-v4 mitsuba-0.6 mitsuba-3 lux"
+args=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --cases) mode=cases cases=$2; shift ;;
+    --all) mode=all ;;
+    --out) out=$2; shift ;;
+    --res) res=$2; shift ;;
+    --spp) spp=$2; shift ;;
+    --timeout) limit=$2; shift ;;
+    --keep) keep=1 ;;
+    --report) report=$2; shift ;;
+    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
+    -*) echo "render: unknown option $1" >&2; exit 2 ;;
+    *) args+=("$1") ;;
+  esac
+  shift
+done
+[ -z "$mode" ] && [ ${#args[@]} -ge 2 ] && mode=one
+[ -z "$mode" ] && { sed -n '2,20p' "$0" >&2; exit 2; }
+if [ ! -x "$refs/bin/pbrt" ]; then
+  echo "render: SKIPPED: no reference renderers at $refs"
+  exit 0
+fi
+for f in "$scenec" "$tool"; do [ -x "$f" ] || { echo "render: $f not built" >&2; exit 2; }; done
+mkdir -p "$out"
+out=$(cd "$out" && pwd)
+results=$out/results.tsv
+printf 'source\tscene\ttarget\tstatus\tratio\tlum\tlum_noise\twarnings\tseconds\tnote\n' >"$results"
+
+# --- renderers -----------------------------------------------------------------------------
+ext_of() { case "$1" in pbrt-*) echo pbrt ;; mitsuba-*) echo xml ;; lux) echo lxs ;; esac; }
+
+# render FORMAT SCENE IMAGE SEED VARIANT LOG: one render; 0 when the image was written.
+render() {
+  local f=$1 scene=$2 image=$3 seed=$4 variant=$5 log=$6 dir
+  dir=$(dirname "$scene")
+  rm -f "$image"
+  case "$f" in
+    pbrt-v4) (cd "$dir" && timeout -k 10 "$limit" "$refs/bin/pbrt" --quiet --nthreads 2 --seed "$seed" --outfile "$image" "$scene") >"$log" 2>&1 ;;
+    pbrt-v3) (cd "$dir" && timeout -k 10 "$limit" "$refs/bin/pbrt-v3" --quiet --nthreads 2 --outfile "$image" "$scene") >"$log" 2>&1 ;;
+    mitsuba-*) (cd "$dir" && timeout -k 10 "$limit" "$refs/bin/mitsuba" -m "scalar_$variant" -t 2 -o "$image" "$scene") >"$log" 2>&1 ;;
+    lux)
+      # The prepared file names the image (render_tool prep --output); luxconsole exits 0
+      # even when it refuses a scene, so the log is read too.
+      (cd "$dir" && timeout -k 10 "$limit" "$refs/bin/luxconsole" -t 2 "$scene") >"$log" 2>&1
+      if grep -q "SEVERE ERROR" "$log"; then rm -f "$image"; fi ;;
+  esac
+  [ -s "$image" ]
+}
+
+# prep FORMAT IN OUT ARGS...: a prepared copy; its edits are appended to the case log.
+prep() {
+  local f=$1 in=$2 o=$3
+  shift 3
+  "$tool" prep "$f" "$in" "$o" "$@" >>"$caselog" 2>&1
+}
+
+# render_pair FORMAT SCENE PREFIX VARIANT PREPARGS: two independent renders PREFIX-1.exr and
+# PREFIX-2.exr of SCENE (already small). pbrt-v4 takes a seed; pbrt-v3 has none, so its second
+# render mirrors the camera (compare flips it back); Mitsuba gets two seeds; LuxRender seeds
+# itself at random.
+render_pair() {
+  local f=$1 scene=$2 prefix=$3 variant=$4 dir base
+  shift 4
+  dir=$(dirname "$scene")
+  base=$(basename "$scene" ".$(ext_of "$f")")
+  case "$f" in
+    pbrt-v4)
+      render "$f" "$scene" "$prefix-1.exr" 1 - "$prefix-1.log" && render "$f" "$scene" "$prefix-2.exr" 2 - "$prefix-2.log" ;;
+    pbrt-v3)
+      prep "$f" "$scene" "$dir/$base.rt-m.pbrt" --mirror "$@" || return 1
+      render "$f" "$scene" "$prefix-1.exr" 0 - "$prefix-1.log" && render "$f" "$dir/$base.rt-m.pbrt" "$prefix-2.exr" 0 - "$prefix-2.log" ;;
+    mitsuba-*)
+      local adapt=""
+      [ "$f" = mitsuba-0.6 ] && adapt=--adapt-mitsuba06
+      prep "$f" "$scene" "$dir/$base.rt-1.xml" --seed 1 $adapt "$@" && prep "$f" "$scene" "$dir/$base.rt-2.xml" --seed 2 $adapt "$@" || return 1
+      render "$f" "$dir/$base.rt-1.xml" "$prefix-1.exr" 1 "$variant" "$prefix-1.log" &&
+        render "$f" "$dir/$base.rt-2.xml" "$prefix-2.exr" 2 "$variant" "$prefix-2.log" ;;
+    lux)
+      prep lux "$scene" "$dir/$base.rt-1.lxs" --output "${prefix}-1" --halt-seconds "$limit" "$@" &&
+        prep lux "$scene" "$dir/$base.rt-2.lxs" --output "${prefix}-2" --halt-seconds "$limit" "$@" || return 1
+      render lux "$dir/$base.rt-1.lxs" "$prefix-1.exr" 0 - "$prefix-1.log" && render lux "$dir/$base.rt-2.lxs" "$prefix-2.exr" 0 - "$prefix-2.log" ;;
+  esac
+}
+
+# Mitsuba renders spectrally against pbrt-v4 and LuxRender (both spectral), in RGB otherwise.
+variant_for() { case "$1" in pbrt-v4|lux) echo spectral ;; *) echo rgb ;; esac; }
+
+# --- the tree the renders read ---------------------------------------------------------------
+# Scenes refer to files around them (../geometry, common/meshes): each collection is mirrored
+# with symbolic links under OUT/tree, and the prepared and converted files are written there,
+# beside the originals, which are never written.
+tree_path() {
+  local p coll root
+  p=$(realpath "$1")
+  case "$p" in
+    "$shared"/corpus/*) root=$shared/corpus; coll=${p#"$root"/}; coll=${coll%%/*}; mirror=shared ;;
+    "$top"/corpus/*) root=$top/corpus; coll=${p#"$root"/}; coll=${coll%%/*}; mirror=corpus ;;
+    *) root=$(dirname "$p"); coll=""; mirror=other/$(echo "$root" | tr '/' '_') ;;
+  esac
+  local src=$root/$coll dst=$out/tree/$mirror
+  [ -z "$coll" ] && src=$root
+  if [ ! -d "$dst/$coll" ]; then
+    mkdir -p "$dst"
+    cp -rs "$src" "$dst/" 2>/dev/null || { mkdir -p "$dst/$coll"; cp -rs "$src"/. "$dst/$coll"/; }
+  fi
+  if [ -z "$coll" ]; then echo "$dst/$(basename "$src")/${p#"$root"/}"; else echo "$dst/${p#"$root"/}"; fi
+}
+
+# --- one scene, its cases ----------------------------------------------------------------------
+counted_fail=0
+record() { # source scene target status ratio lum noise warnings seconds note
+  printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$@" >>"$results"
+  printf 'render: %-11s %-58s -> %-11s %-14s ratio %-7s lum %-7s %s\n' "$1" "$2" "$3" "$4" "$5" "$6" "${10}"
+}
+
+run_scene() {
+  local f=$1 scene=$2 targets=$3 opts=$4 label e expect=""
+  label=${scene#"$shared"/}
+  label=${label#"$top"/}
+  local rres=$res rspp=$spp
+  for o in $opts; do
+    case "$o" in res=*) rres=${o#res=} ;; spp=*) rspp=${o#spp=} ;; expect=*) expect=${o#expect=} ;; esac
+  done
+  [ "$targets" = all ] && targets=$(echo $formats | tr ' ' '\n' | grep -vx "$f" | paste -sd, -)
+  local id ts ext base
+  id=$(echo "$label" | tr '/ ' '__')
+  d=$out/cases/$id
+  rm -rf "$d"
+  mkdir -p "$d"
+  caselog=$d/case.log
+  ts=$(tree_path "$scene")
+  tdir=$(dirname "$ts")
+  ext=$(ext_of "$f")
+  base=$(basename "$ts")
+  base=${base%.*}
+  src=$tdir/$base.rt.$ext
+  # The copy scenec converts: the scene with only its size and sample count changed.
+  if ! prep "$f" "$ts" "$src" --res "$rres" --spp "$rspp"; then
+    for t in ${targets//,/ }; do record "$f" "$label" "$t" unrenderable - - - - 0 "$(tail -1 "$caselog")"; done
+    return
+  fi
+  local t
+  for t in ${targets//,/ }; do
+    run_case "$f" "$label" "$t" "$expect"
+  done
+  if [ $keep -eq 0 ] && ! awk -F'\t' -v s="$label" '$2 == s && $4 != "pass" { bad = 1 } END { exit !bad }' "$results"; then
+    rm -f "$d"/*.exr
+  fi
+}
+
+# source_renders VARIANT: the prepared source rendered twice (once per Mitsuba variant);
+# prints the prefix of the images, fails when the source does not render.
+source_renders() {
+  local v=$1 key=$1
+  [[ "$f" == mitsuba-* ]] || key=own
+  local sp=$d/source-$key
+  if [ ! -e "$sp.done" ]; then
+    if render_pair "$f" "$src" "$sp" "$v" --srgb-primaries; then echo ok >"$sp.done"; else echo failed >"$sp.done"; fi
+  fi
+  echo "$sp"
+  [ "$(cat "$sp.done")" = ok ]
+}
+
+# convert TARGET: scenec's conversion of the prepared source, once per target; prints its path.
+convert() {
+  local t=$1 tfile=$tdir/$base.rt-to-$1.$(ext_of "$1")
+  if [ ! -e "$d/$t.exit" ]; then
+    "$scenec" "$src" --from "$f" --to "$t" -o "$tfile" --allow-outside >"$d/$t.diag" 2>&1
+    echo $? >"$d/$t.exit"
+  fi
+  echo "$tfile"
+  [ "$(cat "$d/$t.exit")" = 0 ]
+}
+
+# baseline: the colour models' share for a case between pbrt-v3 (RGB) and a spectral renderer:
+# the scene's Mitsuba 3 conversion rendered in scalar_rgb and scalar_spectral. Prints the four
+# images, or nothing when the conversion or a render fails.
+baseline() {
+  local m
+  m=$(convert mitsuba-3) || return 0
+  if [ ! -e "$d/baseline.done" ]; then
+    if render_pair mitsuba-3 "$m" "$d/baseline-rgb" rgb && render_pair mitsuba-3 "$m" "$d/baseline-spectral" spectral; then
+      echo ok >"$d/baseline.done"
+    else
+      echo failed >"$d/baseline.done"
+    fi
+  fi
+  [ "$(cat "$d/baseline.done")" = ok ] && echo "$d/baseline-rgb-1.exr $d/baseline-rgb-2.exr $d/baseline-spectral-1.exr $d/baseline-spectral-2.exr"
+}
+
+# first_error LOG...: the first line of the logs that says what went wrong.
+first_error() {
+  grep -hiE "error|severe|fatal|exception|unknown|not found|couldn't" "$@" 2>/dev/null | grep -v "Duplicate registration" | head -1 | cut -c1-200
+}
+
+run_case() {
+  local f=$1 label=$2 t=$3 expect=$4 start=$SECONDS variant sp tfile note="" status wcount=0 m ratio=- lum=- noise=-
+  # Mitsuba renders spectrally against pbrt-v4 and LuxRender (both spectral), in RGB otherwise.
+  variant=rgb
+  case "$f/$t" in */pbrt-v4|*/lux|pbrt-v4/*|lux/*) variant=spectral ;; esac
+  if ! sp=$(source_renders "$variant"); then
+    record "$f" "$label" "$t" unrenderable - - - - $((SECONDS - start)) "source does not render: $(first_error "$sp"-*.log || echo no image)"
+    return
+  fi
+  if ! tfile=$(convert "$t"); then
+    e=$(cat "$d/$t.exit")
+    wcount=$(grep -cE "\[-W(approximated|unsupported)\]" "$d/$t.diag")
+    record "$f" "$label" "$t" "convert-error" - - - "$wcount" $((SECONDS - start)) "scenec exit $e: $(grep -m1 error: "$d/$t.diag" | cut -c1-160)"
+    counted_fail=1
+    return
+  fi
+  wcount=$(grep -cE "\[-W(approximated|unsupported)\]" "$d/$t.diag")
+  local tp=$d/target-$t
+  if ! render_pair "$t" "$tfile" "$tp" "$variant"; then
+    record "$f" "$label" "$t" refused - - - "$wcount" $((SECONDS - start)) "target renderer: $(first_error "$tp"-*.log || echo no image)"
+    counted_fail=1
+    return
+  fi
+  local flags=() b=""
+  [ "$f" = pbrt-v3 ] && flags+=(--mirror-s2)
+  [ "$t" = pbrt-v3 ] && flags+=(--mirror-t2)
+  case "$f/$t" in pbrt-v3/pbrt-v4|pbrt-v3/lux|pbrt-v4/pbrt-v3|lux/pbrt-v3) b=$(baseline) ;; esac
+  [ -n "$b" ] && flags+=(--baseline $b)
+  m=$("$tool" compare "$sp-1.exr" "$sp-2.exr" "$tp-1.exr" "$tp-2.exr" "${flags[@]}" --png "$d/$t.png")
+  echo "$t: $m" >>"$caselog"
+  ratio=$(echo "$m" | sed -n 's/^ratio=\([^ ]*\) .*/\1/p')
+  lum=$(echo "$m" | sed -n 's/.* lum=\([^ ]*\) .*/\1/p')
+  noise=$(echo "$m" | awk '{ for (i = 1; i <= NF; i++) { split($i, a, "="); v[a[1]] = a[2] } n = v["lum_noise_s"]; if (v["lum_noise_t"] > n) n = v["lum_noise_t"]; print n }')
+  if [ -z "$ratio" ]; then
+    status=fail note="compare: $m"
+  elif awk -v r="$ratio" -v l="$lum" 'BEGIN { exit !(r <= 1.5 && l >= 0.97 && l <= 1.03) }'; then
+    status=pass
+  elif [ "$wcount" -gt 0 ]; then
+    status=approximated note="$(grep -m1 -E "\[-W(approximated|unsupported)\]" "$d/$t.diag" | sed 's/^[^ ]* //' | cut -c1-160)"
+  else
+    status=fail
+  fi
+  [ -n "$b" ] && note="${note:+$note; }RGB vs spectral baseline $(echo "$m" | sed -n 's/.* baseline=\([^ ]*\) .*/\1/p') (raw ratio $(echo "$m" | sed -n 's/.* ratio_raw=\([^ ]*\) .*/\1/p'))"
+  # A case file may expect a case to be reported approximated; anything else must pass.
+  if [ "$status" != pass ] && { [ -z "$expect" ] && [ "$status" = fail ] || [ -n "$expect" ] && [ "$status" != "$expect" ]; }; then
+    counted_fail=1
+  fi
+  record "$f" "$label" "$t" "$status" "$ratio" "$lum" "$noise" "$wcount" $((SECONDS - start)) "$note"
+}
+
+# --- which scenes ------------------------------------------------------------------------------
+# An entry scene: a pbrt file with WorldBegin, a LuxRender .lxs, a Mitsuba file whose <scene>
+# holds a <sensor> (fragments for <include> have none). Its format is what scenec detects.
+detect() {
+  "$scenec" --emit-ir --ir-no-locations "$1" 2>/dev/null | sed -n 's/^  dialect "\(.*\)"$/\1/p' | head -1
+}
+entry_scenes() {
+  for root in "$shared/corpus" "$top/corpus"; do
+    [ -d "$root" ] || continue
+    find "$root" -type f \( -name '*.pbrt' -o -name '*.lxs' -o -name '*.xml' \) | sort | while read -r p; do
+      case "$p" in
+        *.pbrt) grep -q "^[[:space:]]*WorldBegin" "$p" || continue ;;
+        *.xml) grep -q "<sensor" "$p" && grep -q "<scene" "$p" || continue ;;
+      esac
+      echo "$p"
+    done
+  done
+}
+
+case "$mode" in
+  one) run_scene "${args[0]}" "$(realpath "${args[1]}")" "${args[2]:-all}" "" ;;
+  cases)
+    while read -r f p t rest; do
+      case "$f" in ''|\#*) continue ;; esac
+      p=${p/#@shared/$shared}
+      [[ "$p" = /* ]] || p=$top/$p
+      if [ ! -e "$p" ]; then echo "render: SKIPPED $p: not found"; continue; fi
+      run_scene "$f" "$p" "$t" "$rest"
+    done <"$cases" ;;
+  all)
+    while read -r p; do
+      f=$(detect "$p")
+      case " $formats " in *" $f "*) ;; *) printf '%s\t%s\t-\tunrenderable\t-\t-\t-\t-\t0\t%s\n' "${f:-?}" "${p#"$shared"/}" "scenec cannot read it as a scene of a known format" >>"$results"; continue ;; esac
+      run_scene "$f" "$p" all ""
+    done < <(entry_scenes) ;;
+esac
+[ -n "$report" ] && bash "$(dirname "$0")/report.sh" "$results" >"$report"
+awk -F'\t' 'NR > 1 { n[$4]++ } END { s = ""; for (k in n) s = s " " k " " n[k]; print "render: cases:" s }' "$results"
+exit $counted_fail
