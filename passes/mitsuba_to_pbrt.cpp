@@ -757,12 +757,30 @@ void Converter::shape(Shape& sh) {
     out.add(ParamList::make_float("radius", {float(in.num({"radius"}).value_or(1))}, sh.loc));
     // Mitsuba's sphere has v = 0 at +z, pbrt's at -z: a mirror in z gives the same uv at
     // the same point. pbrt's normal then follows the mirrored frame inward unless reversed
-    // (reverseOrientation ^ transformSwapsHandedness); Mitsuba's points out unless flipped.
+    // (reverseOrientation ^ transformSwapsHandedness). Mitsuba 0.6's points out unless
+    // flipNormals; Mitsuba 3's also turns in under a to_world that swaps handedness (its
+    // decomposition of to_world; checked by rendering).
+    const bool source_swaps = sh.object_to_world.start.block<3, 3>(0, 0).determinant() < 0;
+    const bool inward = flip != (s_.dialect == Dialect::Mitsuba3 && source_swaps);
+    // pbrt samples a sphere light with its normal flipped by ReverseOrientation only, not
+    // by a transform that swaps handedness (Sphere::Sample), while intersections flip for
+    // both: a sphere light under a mirroring transform gets no direct light to anything. A
+    // sphere light's transform is kept proper, then (a sphere is symmetric), at the cost of
+    // v = 1 - v for a textured one. Other textured spheres take the mirror; untextured ones
+    // take it only to make a mirroring transform proper (as pbrt -> Mitsuba does).
+    const bool textured = material_uses_textures(s_, sh.material);
+    bool mirrored = textured || source_swaps;
+    if (sh.area_light != kNone) {
+      mirrored = source_swaps;  // the mirror makes the transform proper exactly when it was not
+      if (textured && !mirrored)
+        d_.warning(Group::Approximated, sh.loc, "sphere",
+                   "a textured sphere light under a mirroring transform: pbrt's sphere lights need a proper one; the texture's v is 1 - v");
+    }
     Mat4 mirror = Mat4::Identity();
-    mirror(2, 2) = -1;
+    if (mirrored) mirror(2, 2) = -1;
     frame(translate(center) * mirror);
     const bool swaps = sh.object_to_world.start.block<3, 3>(0, 0).determinant() < 0;
-    sh.reverse_orientation = flip != swaps;
+    sh.reverse_orientation = inward != swaps;
   } else if (sh.type == "disk") {
     out.add(ParamList::make_float("radius", {1}, sh.loc));
     if (material_uses_textures(s_, sh.material))

@@ -62,6 +62,16 @@ namespace {
 constexpr std::string_view kM3 = "mitsuba-3", kM06 = "mitsuba-0.6";
 
 
+// A sphere under a to_world that swaps handedness faces in Mitsuba 3 (its decomposition of
+// to_world turns the normals in) and out in Mitsuba 0.6 (normals from the center, whatever
+// the transform): its flip_normals changes between the two (checked by rendering in 3).
+void flip_mirrored_sphere(Shape& sh, const char* name) {
+  if (sh.type != "sphere" || sh.object_to_world.start.block<3, 3>(0, 0).determinant() >= 0) return;
+  const bool flip = sh.params.get_bool(name).value_or(false);
+  if (flip) sh.params.erase(name);
+  else sh.params.set(ParamList::make_bool(name, true, sh.loc));
+}
+
 // Mitsuba 0.6 -> 3. Runs after the property renaming, so it reads snake_case names.
 class Upgrade {
  public:
@@ -401,6 +411,7 @@ class Upgrade {
                                 "Mitsuba 3 will refuse it");
     }
     e.drop("max_smooth_angle", std::nullopt, "Mitsuba 3 does not recompute normals by angle");
+    flip_mirrored_sphere(sh, "flip_normals");
   }
 
   Scene& s_;
@@ -542,6 +553,7 @@ class Downgrade {
     if (sh.type == "bsplinecurve" || sh.type == "linearcurve" || sh.type == "sdfgrid" || sh.type == "ellipsoids" ||
         sh.type == "ellipsoidsmesh" || sh.type == "merge" || sh.type == "blender")
       e.unsupported({}, sh.type, fmt::format("Mitsuba 0.6 has no {} shape: kept, and 0.6 will refuse it", sh.type));
+    flip_mirrored_sphere(sh, "flipNormals");
   }
 
   Scene& s_;

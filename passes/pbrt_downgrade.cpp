@@ -38,6 +38,9 @@ bool is_named_spectrum(const Param* p) {
 }
 
 void downgrade_material(Material& m, DiagnosticEngine& d) {
+  // No type: not a material any more (a Mitsuba twosided wrapper whose BSDF took its name),
+  // or pbrt-v3's own `Material ""`. Nothing to downgrade.
+  if (m.type.empty()) return;
   SubjectScope about(Subject::Material);  // --materials=exact
   PluginEdit e(m, d, kV3);
   e.rename("displacement", "bumpmap");

@@ -698,6 +698,7 @@ void Converter::shape(Shape& sh) {
   In in{sh.params};
   ParamList out;
   const Mat4 m = sh.object_to_world.start;
+  bool sphere_sided = false;  // the sphere sets its flip_normals itself
   // A shape's own frame, under its (possibly animated) transform.
   auto frame = [&](const Mat4& local) {
     sh.object_to_world = AnimatedTransform(sh.object_to_world.start * local, sh.object_to_world.end() * local);
@@ -705,10 +706,19 @@ void Converter::shape(Shape& sh) {
   if (sh.type == "sphere") {
     out.add(ParamList::make_float("radius", {float(in.num("radius").value_or(1))}, sh.loc));
     // pbrt's sphere has v = 0 at -z, Mitsuba's at +z (both u from +x counterclockwise): a
-    // mirror in z gives the same uv at the same point. Mitsuba's sphere normals stay outward.
+    // mirror in z gives the same uv at the same point, for a textured sphere. An untextured
+    // one takes the mirror only to make a mirroring transform proper (a sphere is symmetric),
+    // as the way back does, so that converting again changes nothing. The side it faces:
+    // pbrt's normal points out unless ReverseOrientation or a transform that swaps
+    // handedness turns it in; Mitsuba 3's unless flip_normals or a to_world that swaps
+    // handedness does (checked by rendering both).
     Mat4 mirror = Mat4::Identity();
-    mirror(2, 2) = -1;
+    if (material_uses_textures(s_, sh.material) || m.block<3, 3>(0, 0).determinant() < 0) mirror(2, 2) = -1;
     frame(mirror);
+    const bool inward = sh.reverse_orientation != (m.block<3, 3>(0, 0).determinant() < 0);
+    const bool mitsuba_swaps = sh.object_to_world.start.block<3, 3>(0, 0).determinant() < 0;
+    if (inward != mitsuba_swaps) out.add(ParamList::make_bool("flip_normals", true, sh.loc));
+    sphere_sided = true;
     if (in.get("zmin") || in.get("zmax") || in.get("phimax"))
       d_.warning(Group::Unsupported, sh.loc, "zmin", "a partial sphere (zmin, zmax, phimax) is written whole");
   } else if (sh.type == "disk") {
@@ -792,7 +802,7 @@ void Converter::shape(Shape& sh) {
                  "the PLY file's normals decide which side faces out in pbrt; flip_normals is set as if it had none");
   }
   const bool swaps = m.block<3, 3>(0, 0).determinant() < 0;
-  if (!has_normals && (sh.reverse_orientation != swaps)) out.add(ParamList::make_bool("flip_normals", true, sh.loc));
+  if (!has_normals && !sphere_sided && (sh.reverse_orientation != swaps)) out.add(ParamList::make_bool("flip_normals", true, sh.loc));
   sh.reverse_orientation = false;
   // MediumInterface: Mitsuba's interior and exterior; a medium that did not convert is gone.
   for (std::string* name : {&sh.inside_medium, &sh.outside_medium}) {

@@ -113,6 +113,8 @@ bool compare(const Image& s1, const Image& s2, const Image& t1, const Image& t2,
 Image side_by_side(const Image& s, const Image& t) {
   const double m = luminance(s);
   const double exposure = m > 0 ? 0.18 / m : 1;
+  // Pixels repeated so that a small render is big enough to look at.
+  const int k = std::max(1, 192 / std::max(1, std::min(s.width, s.height)));
   Image out;
   out.width = s.width * 3;
   out.height = s.height;
@@ -135,7 +137,15 @@ Image side_by_side(const Image& s, const Image& t) {
       out.at(x + 2 * s.width, y, 1) = encode(0);
       out.at(x + 2 * s.width, y, 2) = encode(std::max(-d, 0.0));
     }
-  return out;
+  if (k == 1) return out;
+  Image big = out;
+  big.width = out.width * k;
+  big.height = out.height * k;
+  big.pixels.resize(size_t(big.width) * size_t(big.height) * 3);
+  for (int y = 0; y < big.height; ++y)
+    for (int x = 0; x < big.width; ++x)
+      for (int c = 0; c < 3; ++c) big.at(x, y, c) = out.at(x / k, y / k, c);
+  return big;
 }
 
 }  // namespace render

@@ -45,7 +45,8 @@ bool compare(const scenec::Image& s1, const scenec::Image& s2, const scenec::Ima
              const scenec::Image* const* baseline, Comparison& out, std::string& err);
 
 // Source | target | difference, side by side, in sRGB: both exposed alike (the source's
-// mean to 0.18), the difference red where the target is brighter, blue where darker, at 4x.
+// mean to 0.18), the difference red where the target is brighter, blue where darker, at 4x;
+// pixels repeated so that the shorter side is about 192.
 scenec::Image side_by_side(const scenec::Image& s, const scenec::Image& t);
 scenec::Image average(const scenec::Image& a, const scenec::Image& b);
 

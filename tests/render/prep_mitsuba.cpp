@@ -45,6 +45,41 @@ void set_property(pugi::xml_node parent, const char* tag, std::initializer_list<
 // sRGB code value to linear (IEC 61966-2-1).
 double srgb_decode(double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); }
 
+std::vector<double> numbers(std::string v) {
+  for (char& c : v) if (c == ',') c = ' ';
+  std::istringstream in(v);
+  std::vector<double> xs;
+  double x;
+  while (in >> x) xs.push_back(x);
+  return xs;
+}
+
+// Whether a <transform> swaps handedness: the sign of its determinant, from its children.
+bool swaps_handedness(pugi::xml_node t) {
+  bool neg = false;
+  for (pugi::xml_node c : t.children()) {
+    const std::string tag = c.name();
+    if (tag == "matrix") {
+      const auto m = numbers(c.attribute("value").value());
+      if (m.size() < 11) continue;
+      const double det = m[0] * (m[5] * m[10] - m[6] * m[9]) - m[1] * (m[4] * m[10] - m[6] * m[8]) + m[2] * (m[4] * m[9] - m[5] * m[8]);
+      neg ^= det < 0;
+    } else if (tag == "scale") {
+      double x = 1, y = 1, z = 1;
+      if (c.attribute("value")) {
+        const auto v = numbers(c.attribute("value").value());
+        if (v.size() == 1) x = y = z = v[0];
+        if (v.size() == 3) x = v[0], y = v[1], z = v[2];
+      }
+      if (c.attribute("x")) x = c.attribute("x").as_double();
+      if (c.attribute("y")) y = c.attribute("y").as_double();
+      if (c.attribute("z")) z = c.attribute("z").as_double();
+      neg ^= x * y * z < 0;
+    }  // translate, rotate and lookat keep handedness
+  }
+  return neg;
+}
+
 bool is_old(pugi::xml_node scene) {
   const std::string v = scene.attribute("version").value();
   return !v.empty() && v[0] == '0';
@@ -128,6 +163,51 @@ bool adapt_old(pugi::xml_node scene, std::vector<std::string>& log, std::string&
       why = "integrator \"" + type + "\" (Mitsuba 3 has none, and its image differs from path tracing)";
       return false;
     }
+    if (tag == "bsdf" && (type == "conductor" || type == "roughconductor")) {
+      // Mitsuba 3's conductors sit in vacuum: 0.x's extEta divides eta and k.
+      if (pugi::xml_node ext = property(n, {"extEta"})) {
+        const std::string v = ext.attribute("value").value();
+        const double e = v == "vacuum" ? 1.0 : v == "air" ? 1.000277 : std::atof(v.c_str());
+        if (!(e > 0)) { why = "conductor extEta \"" + v + "\""; return false; }
+        if (std::fabs(e - 1) > 1e-3) {
+          for (const char* k : {"eta", "k"}) {
+            pugi::xml_node q = property(n, {k});
+            const std::string qt = q ? q.name() : "";
+            if (qt != "rgb" && qt != "float" && qt != "spectrum") { why = "conductor extEta " + v + " with a named or textured eta/k"; return false; }
+            std::string vals = q.attribute("value").value();
+            for (char& c : vals) if (c == ',') c = ' ';
+            std::istringstream in(vals);
+            std::ostringstream o;
+            o.precision(9);
+            double x;
+            bool first = true;
+            while (in >> x) { o << (first ? "" : " ") << x / e; first = false; }
+            if (vals.find(':') != std::string::npos) { why = "conductor extEta with a sampled spectrum"; return false; }
+            q.attribute("value") = o.str().c_str();
+          }
+          ++counts["conductor extEta folded into eta and k"];
+        } else {
+          ++counts["conductor extEta " + v + " removed (Mitsuba 3's conductors are in vacuum)"];
+        }
+        doomed.push_back(ext);
+      }
+    }
+    if (tag == "shape" && type == "sphere") {
+      // Mitsuba 0.6's sphere faces out whatever its toWorld; Mitsuba 3's faces in under a
+      // toWorld that swaps handedness (flip_normals undoes it).
+      pugi::xml_node t = n.find_child_by_attribute("transform", "name", "toWorld");
+      if (t && swaps_handedness(t)) {
+        pugi::xml_node f = property(n, {"flipNormals"});
+        const bool flip = f && std::string(f.attribute("value").value()) == "true";
+        if (!f) {
+          f = n.prepend_child("boolean");
+          f.append_attribute("name") = "flipNormals";
+          f.append_attribute("value") = "false";
+        }
+        f.attribute("value") = flip ? "false" : "true";
+        ++counts["sphere under a mirroring toWorld: flipNormals toggled (Mitsuba 3 turns its normals in)"];
+      }
+    }
     if (tag == "string" && name == "filterType") {
       const std::string v = n.attribute("value").value();
       if (v == "ewa" || v == "trilinear") {
@@ -189,7 +269,10 @@ PrepResult prep_mitsuba(const std::string& text, SceneFormat format, const PrepO
     }
     r.edits.push_back("film: " + std::to_string(w) + "x" + std::to_string(h) + " -> " + std::to_string(nw) + "x" + std::to_string(nh));
   }
-  if (pugi::xml_node film = sensor.child("film")) {
+  // The renders' copies (a seed, or the 0.x edits) write full floats to OpenEXR; the copy
+  // scenec converts keeps the scene's film as it was.
+  pugi::xml_node film_out = o.seed >= 0 || o.adapt_mitsuba06 ? sensor.child("film") : pugi::xml_node();
+  if (pugi::xml_node film = film_out) {
     set_property(film, "string", {"fileFormat", "file_format"}, old ? "fileFormat" : "file_format", "openexr");
     // Full floats: half floats round bright pixels by up to 1/2048.
     set_property(film, "string", {"componentFormat", "component_format"}, old ? "componentFormat" : "component_format", "float32");

@@ -141,15 +141,16 @@ record() { # source scene target status ratio lum noise warnings seconds note
 }
 
 run_scene() {
-  local f=$1 scene=$2 targets=$3 opts=$4 label e expect=""
+  local f=$1 scene=$2 targets=$3 opts=$4 label expect=""
   label=${scene#"$shared"/}
   label=${label#"$top"/}
-  local rres=$res rspp=$spp
+  rres=$res
+  local rspp=$spp
   for o in $opts; do
     case "$o" in res=*) rres=${o#res=} ;; spp=*) rspp=${o#spp=} ;; expect=*) expect=${o#expect=} ;; esac
   done
   [ "$targets" = all ] && targets=$(echo $formats | tr ' ' '\n' | grep -vx "$f" | paste -sd, -)
-  local id ts ext base
+  local id ts
   id=$(echo "$label" | tr '/ ' '__')
   d=$out/cases/$id
   rm -rf "$d"
@@ -160,59 +161,69 @@ run_scene() {
   ext=$(ext_of "$f")
   base=$(basename "$ts")
   base=${base%.*}
-  src=$tdir/$base.rt.$ext
-  # The copy scenec converts: the scene with only its size and sample count changed.
-  if ! prep "$f" "$ts" "$src" --res "$rres" --spp "$rspp"; then
-    for t in ${targets//,/ }; do record "$f" "$label" "$t" unrenderable - - - - 0 "$(tail -1 "$caselog")"; done
-    return
-  fi
+  orig=$ts
   local t
-  for t in ${targets//,/ }; do
-    run_case "$f" "$label" "$t" "$expect"
-  done
+  for t in ${targets//,/ }; do run_case "$f" "$label" "$t" "$expect" "$rspp"; done
   if [ $keep -eq 0 ] && ! awk -F'\t' -v s="$label" '$2 == s && $4 != "pass" { bad = 1 } END { exit !bad }' "$results"; then
     rm -f "$d"/*.exr
   fi
 }
 
-# source_renders VARIANT: the prepared source rendered twice (once per Mitsuba variant);
-# prints the prefix of the images, fails when the source does not render.
+# source_copy SPP: the copy scenec converts, the scene with only its size and sample count
+# changed; prints its path.
+source_copy() {
+  local c=$tdir/$base.rt$1.$ext
+  if [ ! -e "$c" ]; then prep "$f" "$orig" "$c" --res "$rres" --spp "$1" || return 1; fi
+  echo "$c"
+}
+
+# source_renders SPP VARIANT: the copy rendered twice (per Mitsuba variant); prints the
+# images' prefix, fails when the source does not render.
 source_renders() {
-  local v=$1 key=$1
+  local key=$2 c
   [[ "$f" == mitsuba-* ]] || key=own
-  local sp=$d/source-$key
-  if [ ! -e "$sp.done" ]; then
-    if render_pair "$f" "$src" "$sp" "$v" --srgb-primaries; then echo ok >"$sp.done"; else echo failed >"$sp.done"; fi
-  fi
+  local sp=$d/source-$key-$1
   echo "$sp"
+  if [ ! -e "$sp.done" ]; then
+    if c=$(source_copy "$1") && render_pair "$f" "$c" "$sp" "$2" --srgb-primaries; then echo ok >"$sp.done"; else echo failed >"$sp.done"; fi
+  fi
   [ "$(cat "$sp.done")" = ok ]
 }
 
-# convert TARGET: scenec's conversion of the prepared source, once per target; prints its path.
+# convert SPP TARGET: scenec's conversion of the copy, once per target; prints its path.
 convert() {
-  local t=$1 tfile=$tdir/$base.rt-to-$1.$(ext_of "$1")
-  if [ ! -e "$d/$t.exit" ]; then
-    "$scenec" "$src" --from "$f" --to "$t" -o "$tfile" --allow-outside >"$d/$t.diag" 2>&1
-    echo $? >"$d/$t.exit"
-  fi
+  local c t=$2 tfile=$tdir/$base.rt$1-to-$2.$(ext_of "$2")
   echo "$tfile"
-  [ "$(cat "$d/$t.exit")" = 0 ]
+  if [ ! -e "$d/$t-$1.exit" ]; then
+    c=$(source_copy "$1") || return 1
+    "$scenec" "$c" --from "$f" --to "$t" -o "$tfile" --allow-outside >"$d/$t-$1.diag" 2>&1
+    echo $? >"$d/$t-$1.exit"
+  fi
+  [ "$(cat "$d/$t-$1.exit")" = 0 ]
 }
 
-# baseline: the colour models' share for a case between pbrt-v3 (RGB) and a spectral renderer:
-# the scene's Mitsuba 3 conversion rendered in scalar_rgb and scalar_spectral. Prints the four
-# images, or nothing when the conversion or a render fails.
+# baseline SPP: the colour models' share for a case between pbrt-v3 (RGB) and a spectral
+# renderer: the scene's Mitsuba 3 conversion rendered in scalar_rgb and scalar_spectral.
+# Prints the four images, or nothing when the conversion or a render fails.
 baseline() {
-  local m
-  m=$(convert mitsuba-3) || return 0
-  if [ ! -e "$d/baseline.done" ]; then
-    if render_pair mitsuba-3 "$m" "$d/baseline-rgb" rgb && render_pair mitsuba-3 "$m" "$d/baseline-spectral" spectral; then
-      echo ok >"$d/baseline.done"
+  local m p=$d/baseline-$1
+  m=$(convert "$1" mitsuba-3) || return 0
+  if [ ! -e "$p.done" ]; then
+    if render_pair mitsuba-3 "$m" "$p-rgb" rgb && render_pair mitsuba-3 "$m" "$p-spectral" spectral; then
+      echo ok >"$p.done"
     else
-      echo failed >"$d/baseline.done"
+      echo failed >"$p.done"
     fi
   fi
-  [ "$(cat "$d/baseline.done")" = ok ] && echo "$d/baseline-rgb-1.exr $d/baseline-rgb-2.exr $d/baseline-spectral-1.exr $d/baseline-spectral-2.exr"
+  [ "$(cat "$p.done")" = ok ] && echo "$p-rgb-1.exr $p-rgb-2.exr $p-spectral-1.exr $p-spectral-2.exr"
+}
+
+# image_warnings DIAG: the conversion's reports of what it dropped or approximated, less
+# those that change only the noise (a sampler for another: "the same image, other noise")
+# and those about the output file's encoding (an LDR film's tonemapping and gamma): the
+# renders compared are linear radiance.
+image_warnings() {
+  grep -E "\[-W(approximated|unsupported)\]" "$1" | grep -vE "other noise|ldrfilm|\"gamma\" of film|tonemapping"
 }
 
 # first_error LOG...: the first line of the logs that says what went wrong.
@@ -220,48 +231,61 @@ first_error() {
   grep -hiE "error|severe|fatal|exception|unknown|not found|couldn't" "$@" 2>/dev/null | grep -v "Duplicate registration" | head -1 | cut -c1-200
 }
 
+# run_case SOURCE LABEL TARGET EXPECT SPP: one case. A case whose mean luminance moves by
+# more than 1% between two renders of a side cannot decide the 3% criterion: it is rendered
+# again with 4 times the samples, up to 16 times.
 run_case() {
-  local f=$1 label=$2 t=$3 expect=$4 start=$SECONDS variant sp tfile note="" status wcount=0 m ratio=- lum=- noise=-
+  local f=$1 label=$2 t=$3 expect=$4 n=$5 start=$SECONDS
+  local variant sp tfile note="" status wcount=0 m ratio=- lum=- noise=- tries=0
   # Mitsuba renders spectrally against pbrt-v4 and LuxRender (both spectral), in RGB otherwise.
   variant=rgb
   case "$f/$t" in */pbrt-v4|*/lux|pbrt-v4/*|lux/*) variant=spectral ;; esac
-  if ! sp=$(source_renders "$variant"); then
-    record "$f" "$label" "$t" unrenderable - - - - $((SECONDS - start)) "source does not render: $(first_error "$sp"-*.log || echo no image)"
-    return
-  fi
-  if ! tfile=$(convert "$t"); then
-    e=$(cat "$d/$t.exit")
-    wcount=$(grep -cE "\[-W(approximated|unsupported)\]" "$d/$t.diag")
-    record "$f" "$label" "$t" "convert-error" - - - "$wcount" $((SECONDS - start)) "scenec exit $e: $(grep -m1 error: "$d/$t.diag" | cut -c1-160)"
-    counted_fail=1
-    return
-  fi
-  wcount=$(grep -cE "\[-W(approximated|unsupported)\]" "$d/$t.diag")
-  local tp=$d/target-$t
-  if ! render_pair "$t" "$tfile" "$tp" "$variant"; then
-    record "$f" "$label" "$t" refused - - - "$wcount" $((SECONDS - start)) "target renderer: $(first_error "$tp"-*.log || echo no image)"
-    counted_fail=1
-    return
-  fi
-  local flags=() b=""
-  [ "$f" = pbrt-v3 ] && flags+=(--mirror-s2)
-  [ "$t" = pbrt-v3 ] && flags+=(--mirror-t2)
-  case "$f/$t" in pbrt-v3/pbrt-v4|pbrt-v3/lux|pbrt-v4/pbrt-v3|lux/pbrt-v3) b=$(baseline) ;; esac
-  [ -n "$b" ] && flags+=(--baseline $b)
-  m=$("$tool" compare "$sp-1.exr" "$sp-2.exr" "$tp-1.exr" "$tp-2.exr" "${flags[@]}" --png "$d/$t.png")
-  echo "$t: $m" >>"$caselog"
+  while :; do
+    if ! sp=$(source_renders "$n" "$variant"); then
+      record "$f" "$label" "$t" unrenderable - - - - $((SECONDS - start)) "source does not render: $(first_error "$sp"-*.log "$caselog" || echo no image)"
+      return
+    fi
+    if ! tfile=$(convert "$n" "$t"); then
+      wcount=$(image_warnings "$d/$t-$n.diag" | wc -l)
+      record "$f" "$label" "$t" "convert-error" - - - "$wcount" $((SECONDS - start)) "scenec exit $(cat "$d/$t-$n.exit"): $(grep -m1 error: "$d/$t-$n.diag" | cut -c1-160)"
+      counted_fail=1
+      return
+    fi
+    wcount=$(image_warnings "$d/$t-$n.diag" | wc -l)
+    local tp=$d/target-$t-$n
+    if ! render_pair "$t" "$tfile" "$tp" "$variant"; then
+      record "$f" "$label" "$t" refused - - - "$wcount" $((SECONDS - start)) "target renderer: $(first_error "$tp"-*.log || echo no image)"
+      counted_fail=1
+      return
+    fi
+    local flags=() b=""
+    [ "$f" = pbrt-v3 ] && flags+=(--mirror-s2)
+    [ "$t" = pbrt-v3 ] && flags+=(--mirror-t2)
+    case "$f/$t" in pbrt-v3/pbrt-v4|pbrt-v3/lux|pbrt-v4/pbrt-v3|lux/pbrt-v3) b=$(baseline "$n") ;; esac
+    [ -n "$b" ] && flags+=(--baseline $b)
+    m=$("$tool" compare "$sp-1.exr" "$sp-2.exr" "$tp-1.exr" "$tp-2.exr" "${flags[@]}" --png "$d/$t.png")
+    echo "$t at $n spp: $m" >>"$caselog"
+    noise=$(echo "$m" | awk '{ for (i = 1; i <= NF; i++) { split($i, a, "="); v[a[1]] = a[2] } printf "%.3g\n", sqrt(v["lum_noise_s"]^2 + v["lum_noise_t"]^2) }')
+    if awk -v x="$noise" 'BEGIN { exit !(x > 0.01) }' && [ $tries -lt 2 ]; then
+      tries=$((tries + 1)) n=$((n * 4))
+      continue
+    fi
+    break
+  done
   ratio=$(echo "$m" | sed -n 's/^ratio=\([^ ]*\) .*/\1/p')
   lum=$(echo "$m" | sed -n 's/.* lum=\([^ ]*\) .*/\1/p')
-  noise=$(echo "$m" | awk '{ for (i = 1; i <= NF; i++) { split($i, a, "="); v[a[1]] = a[2] } n = v["lum_noise_s"]; if (v["lum_noise_t"] > n) n = v["lum_noise_t"]; print n }')
   if [ -z "$ratio" ]; then
     status=fail note="compare: $m"
   elif awk -v r="$ratio" -v l="$lum" 'BEGIN { exit !(r <= 1.5 && l >= 0.97 && l <= 1.03) }'; then
     status=pass
+  elif awk -v x="$noise" 'BEGIN { exit !(x > 0.01) }'; then
+    status=undecided note="the mean luminance moves by $noise between renders at $n spp"
   elif [ "$wcount" -gt 0 ]; then
-    status=approximated note="$(grep -m1 -E "\[-W(approximated|unsupported)\]" "$d/$t.diag" | sed 's/^[^ ]* //' | cut -c1-160)"
+    status=approximated note="$(image_warnings "$d/$t-$n.diag" | head -1 | sed 's/^[^ ]* //' | cut -c1-160)"
   else
     status=fail
   fi
+  [ $n -ne $5 ] && note="${note:+$note; }$n spp"
   [ -n "$b" ] && note="${note:+$note; }RGB vs spectral baseline $(echo "$m" | sed -n 's/.* baseline=\([^ ]*\) .*/\1/p') (raw ratio $(echo "$m" | sed -n 's/.* ratio_raw=\([^ ]*\) .*/\1/p'))"
   # A case file may expect a case to be reported approximated; anything else must pass.
   if [ "$status" != pass ] && { [ -z "$expect" ] && [ "$status" = fail ] || [ -n "$expect" ] && [ "$status" != "$expect" ]; }; then

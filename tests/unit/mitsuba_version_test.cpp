@@ -177,3 +177,16 @@ TEST_CASE("bump strength: 0.6's scale texture <-> Mitsuba 3's bumpmap scale") {
   CHECK(s.type == "scale");
   CHECK(param(s, "scale").floats[0] == doctest::Approx(0.05));
 }
+
+TEST_CASE("0.6 <-> 3: a sphere under a mirroring toWorld faces out in 0.6 and in in 3: flip_normals changes") {
+  const char* six = "<scene version=\"0.6.0\"><shape type=\"sphere\"><transform name=\"toWorld\"><scale x=\"-1\"/></transform></shape></scene>";
+  auto up = convert(six, Dialect::Mitsuba3);
+  CHECK(up->scene.shapes[0].params.get_bool("flip_normals") == true);
+  const char* three = "<scene version=\"3.0.0\"><shape type=\"sphere\"><transform name=\"to_world\"><scale x=\"-1\"/></transform>"
+                      "<boolean name=\"flip_normals\" value=\"true\"/></shape></scene>";
+  auto down = convert(three, Dialect::Mitsuba06);
+  CHECK_FALSE(down->scene.shapes[0].params.get_bool("flipNormals").has_value());
+  // A proper toWorld: nothing changes.
+  auto plain = convert("<scene version=\"0.6.0\"><shape type=\"sphere\"/></scene>", Dialect::Mitsuba3);
+  CHECK_FALSE(plain->scene.shapes[0].params.get_bool("flip_normals").has_value());
+}

@@ -167,10 +167,11 @@ TEST_CASE("pbrt <-> Mitsuba: images are read at the same texel (v flipped in the
   REQUIRE(k);
   CHECK(k->floats[5] == 1);
   CHECK(k->floats[7] == 0);
-  // The sphere is mirrored in z, its normals outward in Mitsuba (no flip_normals).
+  // The textured sphere is mirrored in z for its uv; Mitsuba 3 turns a sphere's normals in
+  // under a to_world that swaps handedness, so flip_normals turns them out again.
   const Shape& sh = t->back.shapes[0];
   CHECK(sh.object_to_world.start(2, 2) == -1);
-  CHECK_FALSE(sh.params.get_bool("flip_normals").value_or(false));
+  CHECK(sh.params.get_bool("flip_normals").value_or(false));
 
   DiagnosticEngine* d;
   std::unique_ptr<There> keep;
@@ -220,4 +221,41 @@ TEST_CASE("pbrt <-> Mitsuba spot lights: coneangle and conedeltaangle (pbrt's na
   Scene back = round_trip("WorldBegin\nLightSource \"spot\" \"float coneangle\" 30 \"float conedeltaangle\" 10\n", d, keep);
   CHECK(back.lights[0].params.get_float("coneangle") == 30);
   CHECK(back.lights[0].params.get_float("conedeltaangle") == 10);
+}
+
+TEST_CASE("pbrt <-> Mitsuba: spheres face the side they face in pbrt, and converting again changes nothing") {
+  // An untextured sphere keeps a proper transform: no mirror, no flip.
+  auto plain = to_mitsuba("WorldBegin\nAreaLightSource \"diffuse\"\nShape \"sphere\"\n");
+  CHECK(plain->back.shapes[0].object_to_world.start == Mat4::Identity());
+  CHECK_FALSE(plain->back.shapes[0].params.get_bool("flip_normals").value_or(false));
+  // Under a mirroring transform pbrt's sphere faces in: Mitsuba gets a proper to_world (the
+  // mirror undone, the sphere being symmetric) and flip_normals.
+  auto mirrored = to_mitsuba("WorldBegin\nScale 1 1 -1\nAreaLightSource \"diffuse\"\nShape \"sphere\"\n");
+  const Shape& m = mirrored->back.shapes[0];
+  CHECK(m.object_to_world.start.block<3, 3>(0, 0).determinant() > 0);
+  CHECK(m.params.get_bool("flip_normals").value_or(false));
+  // ReverseOrientation under the mirror faces out again.
+  auto twice = to_mitsuba("WorldBegin\nScale 1 1 -1\nReverseOrientation\nShape \"sphere\"\n");
+  CHECK_FALSE(twice->back.shapes[0].params.get_bool("flip_normals").value_or(false));
+}
+
+TEST_CASE("Mitsuba -> pbrt: a sphere light under a mirroring to_world gets a proper transform (pbrt samples it by ReverseOrientation alone)") {
+  for (const char* version : {"3.0.0", "0.6.0"}) {
+    CAPTURE(version);
+    const std::string xml = std::string("<scene version=\"") + version +
+                            "\"><shape type=\"sphere\"><transform name=\"to_world\"><scale value=\"1 1 -1\"/></transform>"
+                            "<emitter type=\"area\"><rgb name=\"radiance\" value=\"1\"/></emitter></shape></scene>";
+    SourceManager sm;
+    DiagnosticEngine d;
+    Scene s;
+    auto x = mitsuba::load_xml_scene_text(xml, "s.xml", sm, d);
+    REQUIRE(x);
+    REQUIRE(mitsuba::lower_scene(*x, s, d));
+    PassContext ctx{s, d};
+    mitsuba_to_pbrt(ctx);
+    REQUIRE(s.shapes.size() == 1);
+    CHECK(s.shapes[0].object_to_world.start.block<3, 3>(0, 0).determinant() > 0);
+    // Mitsuba 3 turns the mirrored sphere's normals in (pbrt: ReverseOrientation); 0.6 does not.
+    CHECK(s.shapes[0].reverse_orientation == (std::string(version) == "3.0.0"));
+  }
 }

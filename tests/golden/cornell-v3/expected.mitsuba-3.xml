@@ -68,7 +68,7 @@
     <shape type="sphere">
         <float name="radius" value="0.3"/>
         <transform name="to_world">
-            <matrix value="1 0 0 0.35 0 1 0 0.3 0 0 -1 0.2 0 0 0 1"/>
+            <matrix value="1 0 0 0.35 0 1 0 0.3 0 0 1 0.2 0 0 0 1"/>
         </transform>
         <ref id="chrome"/>
     </shape>
@@ -85,7 +85,7 @@
     <shape type="sphere">
         <float name="radius" value="0.25"/>
         <transform name="to_world">
-            <matrix value="1 0 0 -0.4 0 1 0 0.25 0 0 -1 -0.3 0 0 0 1"/>
+            <matrix value="1 0 0 -0.4 0 1 0 0.25 0 0 1 -0.3 0 0 0 1"/>
         </transform>
         <ref id="material_4"/>
     </shape>

@@ -27,9 +27,6 @@
     </bsdf>
     <shape type="sphere">
         <float name="radius" value="0.5"/>
-        <transform name="toWorld">
-            <matrix value="1 0 0 0 0 1 0 0 0 0 -1 0 0 0 0 1"/>
-        </transform>
         <ref id="material_0"/>
     </shape>
     <bsdf type="roughconductor" id="material_1_bsdf">
@@ -42,9 +39,6 @@
     </bsdf>
     <shape type="sphere">
         <float name="radius" value="0.5"/>
-        <transform name="toWorld">
-            <matrix value="1 0 0 0 0 1 0 0 0 0 -1 0 0 0 0 1"/>
-        </transform>
         <ref id="material_1"/>
     </shape>
     <bsdf type="dielectric" id="material_2">

@@ -99,7 +99,7 @@
     <shape type="sphere">
         <float name="radius" value="0.2"/>
         <transform name="toWorld">
-            <matrix value="1 0 0 2 0 1 0 0 0 0 -1 3 0 0 0 1"/>
+            <matrix value="1 0 0 2 0 1 0 0 0 0 1 3 0 0 0 1"/>
         </transform>
         <ref id="default"/>
         <emitter type="area">
@@ -117,7 +117,7 @@
     <shape type="sphere">
         <float name="radius" value="0.8"/>
         <transform name="toWorld">
-            <matrix value="1 0 0 -1 0 1 0 0 0 0 -1 1 0 0 0 1"/>
+            <matrix value="1 0 0 -1 0 1 0 0 0 0 1 1 0 0 0 1"/>
         </transform>
         <ref id="blend"/>
         <ref name="interior" id="smoke"/>
@@ -125,7 +125,7 @@
     <shape type="sphere">
         <float name="radius" value="0.6"/>
         <transform name="toWorld">
-            <matrix value="1 0 0 1.2 0 1 0 0 0 0 -1 0.6 0 0 0 1"/>
+            <matrix value="1 0 0 1.2 0 1 0 0 0 0 1 0.6 0 0 0 1"/>
         </transform>
         <ref id="gold"/>
     </shape>

@@ -56,9 +56,6 @@
     </bsdf>
     <shape type="sphere">
         <float name="radius" value="1"/>
-        <transform name="toWorld">
-            <matrix value="1 0 0 0 0 1 0 0 0 0 -1 0 0 0 0 1"/>
-        </transform>
         <ref id="m"/>
     </shape>
     <bsdf type="conductor" id="material_3_bsdf">
