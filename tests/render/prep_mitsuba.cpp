@@ -87,7 +87,7 @@ bool is_old(pugi::xml_node scene) {
 
 // The edits Mitsuba 3 needs to load a 0.x file. Returns false (with `why`) for what it
 // cannot render as 0.6 would.
-bool adapt_old(pugi::xml_node scene, std::vector<std::string>& log, std::string& why) {
+bool adapt_old(pugi::xml_node scene, const std::vector<std::string>& drop, std::vector<std::string>& log, std::string& why) {
   std::vector<pugi::xml_node> all;
   struct Walk : pugi::xml_tree_walker {
     std::vector<pugi::xml_node>* out;
@@ -108,6 +108,13 @@ bool adapt_old(pugi::xml_node scene, std::vector<std::string>& log, std::string&
   };
   for (pugi::xml_node n : all) {
     const std::string tag = n.name(), type = n.attribute("type").value(), name = n.attribute("name").value();
+    if (!type.empty())
+      for (pugi::xml_node c : n.children())
+        for (const std::string& d : drop)
+          if (d == type + "/" + c.attribute("name").value()) {
+            doomed.push_back(c);
+            ++counts["\"" + std::string(c.attribute("name").value()) + "\" of " + type + " removed (Mitsuba 3 refused it as unread; 0.6 ignores what it does not read)"];
+          }
     if (tag == "lookAt") {
       n.set_name("lookat");
       ++counts["<lookAt> -> <lookat>"];
@@ -239,7 +246,7 @@ PrepResult prep_mitsuba(const std::string& text, SceneFormat format, const PrepO
     return r;
   }
   const bool old = is_old(scene);
-  if (o.adapt_mitsuba06 && old && !adapt_old(scene, r.edits, r.error)) return r;
+  if (o.adapt_mitsuba06 && old && !adapt_old(scene, o.drop, r.edits, r.error)) return r;
   Defaults defs;
   for (pugi::xml_node d : scene.children("default")) defs[d.attribute("name").value()] = d.attribute("value").value();
   pugi::xml_node sensor = scene.child("sensor");

@@ -1,6 +1,6 @@
 // The render harness's helper (tests/render/run.sh calls it):
 //   render_tool prep FORMAT IN OUT [--res N] [--spp N] [--seed N] [--mirror] [--output BASE]
-//                    [--halt-seconds N] [--adapt-mitsuba06] [--srgb-primaries]
+//                    [--halt-seconds N] [--adapt-mitsuba06] [--srgb-primaries] [--drop TYPE/NAME]...
 //       writes a copy of scene IN prepared for a comparison render (scene_prep.hpp) and prints
 //       one line per edit; exit 1 with the reason when the scene cannot be prepared.
 //       FORMAT: pbrt-v3 pbrt-v4 mitsuba-0.6 mitsuba-3 lux
@@ -39,7 +39,7 @@ namespace {
 int usage() {
   std::fprintf(stderr,
                "usage: render_tool prep FORMAT IN OUT [--res N] [--spp N] [--seed N] [--mirror] [--output BASE] "
-               "[--halt-seconds N] [--adapt-mitsuba06] [--srgb-primaries]\n"
+               "[--halt-seconds N] [--adapt-mitsuba06] [--srgb-primaries] [--drop TYPE/NAME]...\n"
                "       render_tool compare S1 S2 T1 T2 [--mirror-s2] [--mirror-t2] [--png FILE] [--baseline B1 B2 C1 C2]\n");
   return 2;
 }
@@ -60,6 +60,7 @@ int prep(int argc, char** argv) {
     else if (a == "--halt-seconds") o.halt_seconds = std::atoi(next());
     else if (a == "--adapt-mitsuba06") o.adapt_mitsuba06 = true;
     else if (a == "--srgb-primaries") o.srgb_primaries = true;
+    else if (a == "--drop") o.drop.push_back(next());
     else return usage();
   }
   std::ifstream in(argv[1], std::ios::binary);

@@ -63,13 +63,19 @@ render() {
   rm -f "$image"
   case "$f" in
     pbrt-v4) (cd "$dir" && timeout -k 10 "$limit" "$refs/bin/pbrt" --quiet --nthreads 2 --seed "$seed" --outfile "$image" "$scene") >"$log" 2>&1 ;;
-    pbrt-v3) (cd "$dir" && timeout -k 10 "$limit" "$refs/bin/pbrt-v3" --quiet --nthreads 2 --outfile "$image" "$scene") >"$log" 2>&1 ;;
+    pbrt-v3)
+      # pbrt-v3 renders on after an error (a mesh or image it cannot read): not the scene.
+      (cd "$dir" && timeout -k 10 "$limit" "$refs/bin/pbrt-v3" --quiet --nthreads 2 --outfile "$image" "$scene") >"$log" 2>&1
+      if grep -q ": Error: " "$log"; then rm -f "$image"; fi ;;
     mitsuba-*) (cd "$dir" && timeout -k 10 "$limit" "$refs/bin/mitsuba" -m "scalar_$variant" -t 2 -o "$image" "$scene") >"$log" 2>&1 ;;
     lux)
       # The prepared file names the image (render_tool prep --output); luxconsole exits 0
       # even when it refuses a scene, so the log is read too.
+      # It renders on after an error (a mesh or image it cannot open, a texture of the wrong
+      # kind): that image is not the scene's. "Duplicate registration of Queryable object" is
+      # an ERROR line of every run, and harmless.
       (cd "$dir" && timeout -k 10 "$limit" "$refs/bin/luxconsole" -t 2 "$scene") >"$log" 2>&1
-      if grep -q "SEVERE ERROR" "$log"; then rm -f "$image"; fi ;;
+      if grep -E "SEVERE|ERROR" "$log" | grep -vq "Duplicate registration"; then rm -f "$image"; fi ;;
   esac
   [ -s "$image" ]
 }
@@ -97,11 +103,20 @@ render_pair() {
       prep "$f" "$scene" "$dir/$base.rt-m.pbrt" --mirror "$@" || return 1
       render "$f" "$scene" "$prefix-1.exr" 0 - "$prefix-1.log" && render "$f" "$dir/$base.rt-m.pbrt" "$prefix-2.exr" 0 - "$prefix-2.log" ;;
     mitsuba-*)
-      local adapt=""
-      [ "$f" = mitsuba-0.6 ] && adapt=--adapt-mitsuba06
-      prep "$f" "$scene" "$dir/$base.rt-1.xml" --seed 1 $adapt "$@" && prep "$f" "$scene" "$dir/$base.rt-2.xml" --seed 2 $adapt "$@" || return 1
-      render "$f" "$dir/$base.rt-1.xml" "$prefix-1.exr" 1 "$variant" "$prefix-1.log" &&
-        render "$f" "$dir/$base.rt-2.xml" "$prefix-2.exr" 2 "$variant" "$prefix-2.log" ;;
+      local adapt=() tries=0
+      [ "$f" = mitsuba-0.6 ] && adapt=(--adapt-mitsuba06)
+      while :; do
+        prep "$f" "$scene" "$dir/$base.rt-1.xml" --seed 1 "${adapt[@]}" "$@" && prep "$f" "$scene" "$dir/$base.rt-2.xml" --seed 2 "${adapt[@]}" "$@" || return 1
+        render "$f" "$dir/$base.rt-1.xml" "$prefix-1.exr" 1 "$variant" "$prefix-1.log" && break
+        # Mitsuba 0.6 ignores properties its plugins do not read; Mitsuba 3 refuses them. Those
+        # it names are removed from a 0.x file, and the render tried again.
+        [ "$f" = mitsuba-0.6 ] && [ $tries -lt 8 ] && grep -q "unreferenced propert" "$prefix-1.log" || return 1
+        local ptype
+        ptype=$(sed -n 's/.*unreferenced propert[a-z]* in [a-z]* plugin of type "\([^"]*\)".*/\1/p' "$prefix-1.log" | head -1)
+        while read -r pname; do adapt+=(--drop "$ptype/$pname"); done < <(sed -n 's/^  - [a-z]* "\([^"]*\)".*/\1/p' "$prefix-1.log")
+        tries=$((tries + 1))
+      done
+      render "$f" "$dir/$base.rt-2.xml" "$prefix-2.exr" 2 "$variant" "$prefix-2.log" ;;
     lux)
       prep lux "$scene" "$dir/$base.rt-1.lxs" --output "${prefix}-1" --halt-seconds "$limit" "$@" &&
         prep lux "$scene" "$dir/$base.rt-2.lxs" --output "${prefix}-2" --halt-seconds "$limit" "$@" || return 1
@@ -228,7 +243,7 @@ image_warnings() {
 
 # first_error LOG...: the first line of the logs that says what went wrong.
 first_error() {
-  grep -hiE "error|severe|fatal|exception|unknown|not found|couldn't" "$@" 2>/dev/null | grep -v "Duplicate registration" | head -1 | cut -c1-200
+  grep -hiE "error|severe|fatal|exception|unknown|not found|couldn't" "$@" 2>/dev/null | grep -v "Duplicate registration" | sed 's/\x1b\[[0-9;]*m//g' | head -1 | cut -c1-200
 }
 
 # run_case SOURCE LABEL TARGET EXPECT SPP: one case. A case whose mean luminance moves by
@@ -265,6 +280,10 @@ run_case() {
     [ -n "$b" ] && flags+=(--baseline $b)
     m=$("$tool" compare "$sp-1.exr" "$sp-2.exr" "$tp-1.exr" "$tp-2.exr" "${flags[@]}" --png "$d/$t.png")
     echo "$t at $n spp: $m" >>"$caselog"
+    if echo "$m" | grep -q " lum_s=0 "; then
+      record "$f" "$label" "$t" unrenderable - - - "$wcount" $((SECONDS - start)) "the source renders black"
+      return
+    fi
     noise=$(echo "$m" | awk '{ for (i = 1; i <= NF; i++) { split($i, a, "="); v[a[1]] = a[2] } printf "%.3g\n", sqrt(v["lum_noise_s"]^2 + v["lum_noise_t"]^2) }')
     if awk -v x="$noise" 'BEGIN { exit !(x > 0.01) }' && [ $tries -lt 2 ]; then
       tries=$((tries + 1)) n=$((n * 4))

@@ -22,6 +22,9 @@ struct PrepOptions {
   int halt_seconds = 0; // LuxRender: the film's halttime, a guard against endless renders
   bool srgb_primaries = false;  // LuxRender: write sRGB primaries, not its SMPTE-C default
   bool adapt_mitsuba06 = false;  // Mitsuba 0.x: the edits Mitsuba 3 needs to load it
+  // Mitsuba 0.x: properties to remove, as "TYPE/NAME" (a plugin type, a property name):
+  // those Mitsuba 3 refused as unreferenced, which 0.6 warns about and ignores.
+  std::vector<std::string> drop;
 };
 
 struct PrepResult {
