@@ -118,6 +118,7 @@ add_library(scenec_passes STATIC
   passes/pbrt_pipeline.cpp
   passes/mitsuba_to_pbrt.cpp
   passes/mitsuba_version.cpp
+  passes/mitsuba_sigma_t.cpp
   passes/mitsuba_plugins.cpp
   passes/check_mitsuba_params.cpp
   passes/sun_position.cpp

@@ -9,6 +9,7 @@
 #include "ir/matrix_param.hpp"
 #include "ir/number_format.hpp"
 
+#include "passes/mitsuba_sigma_t.hpp"
 #include "passes/plugin_edit.hpp"
 #include "passes/plugin_walk.hpp"
 
@@ -382,6 +383,7 @@ class Upgrade {
     m.params.set(ParamList::make_typed(ParamType::Rgb, "sigma_t", t, loc));
     m.params.set(ParamList::make_typed(ParamType::Rgb, "albedo", alb, loc));
     e.rename("density", "scale");
+    fold_sigma_t_peak(m.params, loc);
   }
 
   void emitter(Plugin& p) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -446,6 +447,7 @@ void Converter::light(Light& l) {
   ParamList out;
   std::string t = l.type;
   const Scale sc = scale_of(in.get({"scale"}));
+  float distant_gain = 1;
   auto colour = [&](const char* from, std::initializer_list<float> def) {
     Param p = renamed(in.get({from}), "L").value_or(ParamList::make_typed(ParamType::Rgb, "L", def, l.loc));
     out.add(tinted(std::move(p), sc));
@@ -463,6 +465,9 @@ void Converter::light(Light& l) {
     colour("L", {1, 1, 1});
     for (const char* n : {"from", "to"})
       if (auto q = renamed(in.get({n}), n)) out.add(*q);
+    // LuxRender 1.6's distant light (theta 0) has the irradiance L gain / (2 pi 2^-16)
+    // (lux_to_pbrt.cpp says why): the gain makes it pbrt's L.
+    distant_gain = float(2 * std::numbers::pi * std::ldexp(1.0, -16));
   } else if (t == "infinite") {
     colour("L", {1, 1, 1});
     if (auto m = renamed(in.get({"mapname"}), "mapname")) out.add(*m);
@@ -477,7 +482,7 @@ void Converter::light(Light& l) {
     return;
   }
   in.consume({"scale"});
-  if (sc.gain != 1) out.add(ParamList::make_float("gain", {sc.gain}, l.loc));
+  if (sc.gain * distant_gain != 1) out.add(ParamList::make_float("gain", {sc.gain * distant_gain}, l.loc));
   report_unused(l, d_, "light");
   l.type = t;
   l.params = std::move(out);

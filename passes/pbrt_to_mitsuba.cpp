@@ -3,6 +3,7 @@
 #include <map>
 #include <set>
 
+#include "passes/mitsuba_sigma_t.hpp"
 #include "passes/photometry.hpp"
 
 #include "passes/plugin_walk.hpp"
@@ -933,6 +934,7 @@ void Converter::medium(Medium& m) {
   out.add(ParamList::make_typed(ParamType::Rgb, "sigma_t", t, m.loc));
   out.add(ParamList::make_typed(ParamType::Rgb, "albedo", alb, m.loc));
   if (auto s = in.num("scale"); s && *s != 1) out.add(ParamList::make_float("scale", {float(*s)}, m.loc));
+  fold_sigma_t_peak(out, m.loc);
   const double g = in.num("g").value_or(0);
   m.phase = Plugin{};
   m.phase->loc = m.loc;

@@ -215,6 +215,60 @@ bool adapt_old(pugi::xml_node scene, const std::vector<std::string>& drop, std::
         ++counts["sphere under a mirroring toWorld: flipNormals toggled (Mitsuba 3 turns its normals in)"];
       }
     }
+    if (tag == "bsdf" && type == "mixturebsdf") {
+      // 0.6's weighted sum of BSDFs; Mitsuba 3's blendbsdf blends two: (1 - w) b0 + w b1.
+      pugi::xml_node weights = property(n, {"weights"});
+      std::vector<pugi::xml_node> parts;
+      for (pugi::xml_node c : n.children("bsdf")) parts.push_back(c);
+      for (pugi::xml_node c : n.children("ref")) parts.push_back(c);
+      const auto w = weights ? numbers(weights.attribute("value").value()) : std::vector<double>{};
+      if (parts.size() != 2 || w.size() != 2 || std::fabs(w[0] + w[1] - 1) > 1e-4) {
+        why = "mixturebsdf of other than two BSDFs with weights summing to 1 (Mitsuba 3 blends two)";
+        return false;
+      }
+      n.attribute("type") = "blendbsdf";
+      weights.set_name("float");
+      weights.attribute("name") = "weight";
+      weights.attribute("value") = std::to_string(w[1]).c_str();
+      doom(n, {"ensureEnergyConservation"});
+      ++counts["mixturebsdf of two -> blendbsdf"];
+    }
+    if (tag == "medium" && type == "homogeneous" && (property(n, {"sigmaS"}) || property(n, {"sigmaA"}))) {
+      // Mitsuba 3 takes sigma_t and albedo, and reads an RGB sigma_t as a reflectance (at most
+      // 1): sigma_t = sigma_s + sigma_a, albedo = sigma_s / sigma_t, the peak in the scale.
+      auto rgb = [&](const char* k) {
+        pugi::xml_node q = property(n, {k});
+        auto v = q ? numbers(q.attribute("value").value()) : std::vector<double>{0};
+        if (v.size() == 1) v = {v[0], v[0], v[0]};
+        return v;
+      };
+      const auto sa = rgb("sigmaA"), ss = rgb("sigmaS");
+      if (sa.size() != 3 || ss.size() != 3) { why = "homogeneous medium with spectral sigmaA/sigmaS"; return false; }
+      double t[3], al[3], peak = 0;
+      for (int i = 0; i < 3; ++i) {
+        t[i] = sa[size_t(i)] + ss[size_t(i)];
+        al[i] = t[i] > 0 ? ss[size_t(i)] / t[i] : 0;
+        peak = std::max(peak, t[i]);
+      }
+      double scale = 1;
+      if (pugi::xml_node sc = property(n, {"scale"})) scale = std::atof(sc.attribute("value").value()), doomed.push_back(sc);
+      if (peak > 1) { for (double& v : t) v /= peak; scale *= peak; }
+      doom(n, {"sigmaA", "sigmaS"});
+      auto add = [&](const char* tag2, const char* nm, std::string v) {
+        pugi::xml_node e = n.prepend_child(tag2);
+        e.append_attribute("name") = nm;
+        e.append_attribute("value") = v.c_str();
+      };
+      std::ostringstream ts, as;
+      ts.precision(9);
+      as.precision(9);
+      ts << t[0] << ' ' << t[1] << ' ' << t[2];
+      as << al[0] << ' ' << al[1] << ' ' << al[2];
+      add("rgb", "sigmaT", ts.str());
+      add("rgb", "albedo", as.str());
+      add("float", "scale", std::to_string(scale));
+      ++counts["homogeneous sigmaS/sigmaA -> sigmaT/albedo (the peak in the scale)"];
+    }
     if (tag == "string" && name == "filterType") {
       const std::string v = n.attribute("value").value();
       if (v == "ewa" || v == "trilinear") {

@@ -483,3 +483,19 @@ TEST_CASE("oracle: Bitterli's LuxRender scenes converted to pbrt-v3 have the cam
   MESSAGE("[oracle] " << pairs << " Bitterli LuxRender/pbrt pairs: largest camera matrix error " << worst);
   CHECK(pairs == 4);
 }
+
+TEST_CASE("LuxRender's distant light: irradiance L gain / (2 pi (1 - cos theta)), theta 0 a cone of 2^-16 (measured in luxconsole)") {
+  const double cone0 = 2 * std::numbers::pi * std::ldexp(1.0, -16);
+  // pbrt -> LuxRender: the gain makes the irradiance pbrt's L (scale 2 kept in it).
+  auto p = pbrt_as_lux("WorldBegin\nLightSource \"distant\" \"rgb L\" [1 1 1] \"float scale\" [2]\nWorldEnd\n");
+  REQUIRE(p->scene.lights.size() == 1);
+  CHECK(p->scene.lights[0].params.get_float("gain").value_or(0) == doctest::Approx(2 * cone0).epsilon(1e-6));
+  // LuxRender -> pbrt: divided back; a cone of 2 degrees is its own 1 - cos, and approximated.
+  auto l = lux_as_pbrt("WorldBegin\nLightSource \"distant\" \"color L\" [1 1 1]\n"
+                       "LightSource \"distant\" \"color L\" [1 1 1] \"float theta\" [2]\nWorldEnd\n");
+  REQUIRE(l->scene.lights.size() == 2);
+  CHECK(l->scene.lights[0].params.find("scale")->floats[0] == doctest::Approx(1 / cone0).epsilon(1e-6));
+  const double cone2 = 2 * std::numbers::pi * (1 - std::cos(2 * std::numbers::pi / 180));
+  CHECK(l->scene.lights[1].params.find("scale")->floats[0] == doctest::Approx(1 / cone2).epsilon(1e-4));
+  CHECK(l->diagnostics().find("a distant light of 2 degrees") != std::string::npos);
+}

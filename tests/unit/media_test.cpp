@@ -54,10 +54,12 @@ Shape "sphere"
   const Scene& s = p->scene;
   REQUIRE(s.dialect == Dialect::Mitsuba3);
   const Medium& m = s.media[0];
-  CHECK(param(m, "sigma_t").floats == std::vector<float>{4, 4, 4});
+  // sigma_t = (4, 4, 4) x 0.5: Mitsuba 3 refuses an RGB sigma_t over 1, so the peak 4 moves
+  // into the scale.
+  CHECK(param(m, "sigma_t").floats == std::vector<float>{1, 1, 1});
   CHECK(param(m, "albedo").floats[0] == doctest::Approx(0.75));
   CHECK(param(m, "albedo").floats[2] == doctest::Approx(0.25));
-  CHECK(param(m, "scale").floats[0] == 0.5f);
+  CHECK(param(m, "scale").floats[0] == 2);
   REQUIRE(m.phase);
   CHECK(m.phase->type == "hg");
   CHECK(param(*m.phase, "g").floats[0] == doctest::Approx(0.7));
@@ -82,8 +84,10 @@ Shape "sphere"
   PassContext c2{back, d};
   mitsuba_to_pbrt(c2);
   const Medium& pm = back.media[0];
-  CHECK(param(pm, "sigma_a").floats[0] == doctest::Approx(1));
-  CHECK(param(pm, "sigma_s").floats[2] == doctest::Approx(1));
+  // (sigma_a and sigma_s times the scale are what pbrt reads)
+  const float k = param(pm, "scale").floats[0];
+  CHECK(param(pm, "sigma_a").floats[0] * k == doctest::Approx(0.5));
+  CHECK(param(pm, "sigma_s").floats[2] * k == doctest::Approx(0.5));
+  CHECK(param(pm, "sigma_a").floats[2] * k == doctest::Approx(1.5));
   CHECK(param(pm, "g").floats[0] == doctest::Approx(0.7));
-  CHECK(param(pm, "scale").floats[0] == 0.5f);
 }

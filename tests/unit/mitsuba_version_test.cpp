@@ -87,7 +87,9 @@ TEST_CASE("0.6 -> 3: Bitterli's fatal trio, phong, mixture weights, uv offsets, 
   CHECK(param(mix, "weight").floats[0] == doctest::Approx(0.75));  // the second of two gets w
   CHECK(c->text.find("absorption lost") != std::string::npos);     // 0.2 + 0.6 < 1
   const Medium& f = s.media[0];
-  CHECK(param(f, "sigma_t").floats == std::vector<float>{4, 4, 4});
+  // sigma_t (4, 4, 4): Mitsuba 3 reads an RGB sigma_t as at most 1, the peak goes to the scale.
+  CHECK(param(f, "sigma_t").floats == std::vector<float>{1, 1, 1});
+  CHECK(param(f, "scale").floats[0] == 4);
   CHECK(param(f, "albedo").floats[0] == doctest::Approx(0.75));
   CHECK(param(f, "albedo").floats[2] == doctest::Approx(0.25));
 }
