@@ -124,6 +124,7 @@ add_library(scenec_passes STATIC
   passes/sun_position.cpp
   passes/lux_to_pbrt.cpp
   passes/pbrt_to_lux.cpp
+  passes/lux_image_v.cpp
   passes/plan_assets.cpp
   passes/mark_environment_maps.cpp
   passes/inline_ply_meshes.cpp

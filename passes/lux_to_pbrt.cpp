@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "passes/lux_image_v.hpp"
 #include "passes/param_reader.hpp"
 #include "passes/plugin_edit.hpp"
 #include "passes/plugin_walk.hpp"
@@ -291,8 +292,10 @@ void Converter::texture(Texture& t) {
     t.params.erase("gamma");
     t.params.add(ParamList::make_bool("gamma", std::abs(gamma - 1) >= 1e-6, t.loc));
     t.params.find("gamma");  // written here: not an unused one
-    if (std::abs(gamma - 1) >= 1e-6 && std::abs(gamma - 2.2) > 0.05)
-      d_.warning(Group::Approximated, t.loc, "gamma", fmt::format("image gamma {} -> the sRGB curve (pbrt-v3 has only it or linear)", gamma));
+    if (std::abs(gamma - 1) >= 1e-6)
+      d_.warning(Group::Approximated, t.loc, "gamma",
+                 fmt::format("image gamma {} -> the sRGB curve (pbrt-v3 has only it or linear; against 2.2, a code value of "
+                             "0.1 decodes 0.0100 instead of 0.0063)", gamma));
     if (auto g = in.num({"gain"})) {
       t.params.erase("gain");
       t.params.add(ParamList::make_float("scale", {float(*g)}, t.loc));
@@ -313,6 +316,7 @@ void Converter::texture(Texture& t) {
       d_.warning(Group::Approximated, t.loc, "channel", fmt::format("channel \"{}\" -> the mean of the channels (pbrt-v3's)", *ch));
     in.consume({"channel"});
     std::erase_if(t.params.items(), [](const Param& q) { return q.name == "channel"; });
+    mirror_image_t(t, d_);
   } else if (t.type == "checkerboard") {
     if (t.cls != Texture::Class::Float)
       d_.warning(Group::Invalid, t.loc, "checkerboard", "LuxRender's checkerboard is a float texture; read as pbrt's colour one");

@@ -295,6 +295,10 @@ void pbrt_downgrade(PassContext& ctx) {
   if (s.dialect != Dialect::PbrtV4) return;
   downgrade_options(s, d);
   for (auto& m : s.materials) downgrade_material(m, d);
+  // pbrt-v3 makes no named material without a type ("No parameter string "type" found in
+  // MakeNamedMaterial"): its interface material is `Material ""`, written at each shape.
+  for (auto& m : s.materials)
+    if (m.type.empty()) m.name.clear();
   for (auto& t : s.textures) downgrade_texture(t, d);
   for (auto& l : s.lights) downgrade_light(l, d);
   for (auto& a : s.area_lights) {

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "ir/image.hpp"
+#include "passes/lux_image_v.hpp"
 #include "passes/param_reader.hpp"
 #include "passes/plugin_edit.hpp"
 #include "passes/plugin_walk.hpp"
@@ -186,6 +187,9 @@ void Converter::texture(Texture& t) {
     t.params.erase("gamma");
     t.params.add(ParamList::make_float("gamma", {srgb ? 2.2f : 1.f}, t.loc));
     t.params.find("gamma");  // written here: not an unused one
+    if (srgb)
+      d_.warning(Group::Approximated, t.loc, "gamma",
+                 "the sRGB curve -> LuxRender's gamma 2.2 (it has no sRGB curve; a code value of 0.1 decodes 0.0063 instead of 0.0100)");
     if (auto sc = in.num({"scale"})) {
       t.params.erase("scale");
       t.params.add(ParamList::make_float("gain", {float(*sc)}, t.loc));
@@ -199,6 +203,7 @@ void Converter::texture(Texture& t) {
     if (in.flag({"invert"}).value_or(false)) d_.warning(Group::Unsupported, t.loc, "invert", "imagemap \"invert\": dropped");
     in.consume({"filename", "wrap", "maxanisotropy", "invert"});
     std::erase_if(t.params.items(), [](const Param& q) { return q.name == "invert"; });
+    mirror_image_t(t, d_);
   } else if (t.type == "checkerboard" && t.cls == Texture::Class::Spectrum) {
     // LuxRender's checkerboard is float only: a float checker (1 in tex1's cells, 0 in
     // tex2's) driving a colour mix from tex2 to tex1 (DESIGN.md §3).

@@ -126,12 +126,13 @@ bool adapt_old(pugi::xml_node scene, const std::vector<std::string>& drop, std::
     }
     if (tag == "srgb") {
       // An sRGB-encoded colour: the linear value Mitsuba 0.6 decodes it to.
-      std::string v = n.attribute("value").value();
-      for (char& c : v) if (c == ',') c = ' ';
-      std::istringstream in(v);
+      const std::string v = n.attribute("value").value();
       std::vector<double> xs;
-      double x;
-      while (in >> x) xs.push_back(x);
+      if (v.size() == 7 && v[0] == '#') {  // #rrggbb
+        for (int k = 0; k < 3; ++k) xs.push_back(std::stoi(v.substr(size_t(1 + 2 * k), 2), nullptr, 16) / 255.0);
+      } else {
+        xs = numbers(v);
+      }
       if (xs.size() == 1) xs = {xs[0], xs[0], xs[0]};
       if (xs.size() != 3) { why = "<srgb> with " + std::to_string(xs.size()) + " values"; return false; }
       std::ostringstream out;

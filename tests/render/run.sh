@@ -74,7 +74,9 @@ render() {
       # It renders on after an error (a mesh or image it cannot open, a texture of the wrong
       # kind): that image is not the scene's. "Duplicate registration of Queryable object" is
       # an ERROR line of every run, and harmless.
-      (cd "$dir" && timeout -k 10 "$limit" "$refs/bin/luxconsole" -t 2 "$scene") >"$log" 2>&1
+      # (It may abort on its way out, "malloc_consolidate(): invalid chunk size", once the
+      # image is written: the image counts.)
+      { (cd "$dir" && timeout -k 10 "$limit" "$refs/bin/luxconsole" -t 2 "$scene") >"$log" 2>&1; } 2>/dev/null
       if grep -E "SEVERE|ERROR" "$log" | grep -vq "Duplicate registration"; then rm -f "$image"; fi ;;
   esac
   [ -s "$image" ]
@@ -243,7 +245,7 @@ image_warnings() {
 
 # first_error LOG...: the first line of the logs that says what went wrong.
 first_error() {
-  grep -hiE "error|severe|fatal|exception|unknown|not found|couldn't" "$@" 2>/dev/null | grep -v "Duplicate registration" | sed 's/\x1b\[[0-9;]*m//g' | head -1 | cut -c1-200
+  grep -hiE "error|severe|fatal|exception|unknown|not found|couldn't|cannot" "$@" 2>/dev/null | grep -v "Duplicate registration" | sed 's/\x1b\[[0-9;]*m//g' | head -1 | cut -c1-200
 }
 
 # run_case SOURCE LABEL TARGET EXPECT SPP: one case. A case whose mean luminance moves by
