@@ -5,6 +5,7 @@
 #include "passes/photometry.hpp"
 #include "passes/plugin_edit.hpp"
 #include "passes/roughness.hpp"
+#include "passes/tessellate.hpp"
 
 namespace scenec {
 namespace {
@@ -250,9 +251,28 @@ void downgrade_light(Plugin& l, DiagnosticEngine& d) {
   // pbrt-v3 reads environment maps as equirect images: the asset plan resamples pbrt-v4's
   // equal-area one (passes/plan_assets).
   if (Param* f = e.get("filename")) f->name = "mapname";
+  // pbrt-v4's "power" of a point or spot light sets its scale to power / k_e (lights.cpp:
+  // k_e = 4 pi for a point light, 2 pi ((1 - cos start) + (cos start - cos end) / 2) for a
+  // spot), on top of the normalization above: pbrt-v3 gets that scale.
+  if (Param* pw = e.get("power"); pw && !pw->floats.empty() && pw->floats[0] > 0 && (l.type == "point" || l.type == "spot")) {
+    constexpr double kPi = 3.14159265358979323846, kDeg = kPi / 180;
+    double k_e = 4 * kPi;
+    if (l.type == "spot") {
+      const double cone = l.params.float_or("coneangle", 30), delta = l.params.float_or("conedeltaangle", 5);
+      const double end = std::cos(cone * kDeg), start = std::cos((cone - delta) * kDeg);
+      k_e = 2 * kPi * ((1 - start) + (start - end) / 2);
+    }
+    const double k = pw->floats[0] / k_e;
+    Param* sc = e.get("scale");
+    if (sc) for (float& v : sc->floats) v = float(v * k);
+    else e.params().add(ParamList::make_typed(ParamType::Rgb, "scale", {float(k), float(k), float(k)}, pw->loc));
+    e.params().erase("power");
+  }
   for (auto n : {"power", "illuminance"})
     if (Param* p = e.get(n))
       e.unsupported(p->loc, n, fmt::format("pbrt-v3 lights have no \"{}\" normalization: dropped", n)), e.params().erase(n);
+  if (l.type == "spot" && l.params.float_or("conedeltaangle", 5) > 0)
+    e.approximated({}, "spot", "spot falloff: pbrt-v4's is a smoothstep in cosine, pbrt-v3's the fourth power of the cosine ramp");
   if (l.type == "diffuse" && e.get("filename")) e.unsupported({}, "filename", "pbrt-v3 area lights take no image");
 }
 
@@ -317,8 +337,7 @@ void pbrt_downgrade(PassContext& ctx) {
   }
   auto shapes = [&](auto& v) {
     for (auto& sh : v) {
-      if (sh.type == "bilinearmesh")
-        d.warning(Group::Unsupported, sh.loc, "bilinearmesh", "pbrt-v3 has no bilinearmesh: kept as it is, pbrt-v3 will reject it");
+      if (sh.type == "bilinearmesh") bilinear_to_triangles(sh, d, "pbrt-v3");
       if (Param* a = sh.params.find("alpha"); a && a->type == ParamType::Float && a->floats[0] != 0 && a->floats[0] != 1)
         d.warning(Group::Approximated, a->loc, "alpha", "pbrt-v3 reads a constant alpha as 0 (cut out) or not");
     }

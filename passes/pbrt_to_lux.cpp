@@ -279,7 +279,7 @@ void Converter::material(Material& m) {
     else if (def.size() == 1) out.add(ParamList::make_float(to, def, m.loc));
     else out.add(ParamList::make_typed(ParamType::Rgb, to, def, m.loc));
   };
-  if (t == "matte" || t == "") {
+  if (t == "matte") {
     keep("Kd", "Kd", {0.5f, 0.5f, 0.5f});  // pbrt-v3's default, LuxRender's is 0.9
     if (auto q = renamed(in.get({"sigma"}), "sigma")) out.add(*q);
     t = "matte";
@@ -407,8 +407,8 @@ void Converter::material(Material& m) {
     in.consume({"reflect", "Ks", "roughness"});
     d_.warning(Group::Approximated, m.loc, t, "translucent -> mattetranslucent (the glossy part is dropped)");
     t = "mattetranslucent";
-  } else if (t == "none" || t == "interface") {
-    t = "null";
+  } else if (t == "" || t == "none" || t == "interface") {
+    t = "null";  // pbrt-v3's Material "" (or "none") is no surface at all: only a medium boundary
   } else {
     d_.warning(Group::Unsupported, m.loc, t, fmt::format("material \"{}\" has no LuxRender equivalent yet: matte 0.5", t));
     in.consume_all();

@@ -7,6 +7,7 @@
 #include "passes/photometry.hpp"
 
 #include "passes/plugin_walk.hpp"
+#include "passes/tessellate.hpp"
 
 #include <algorithm>
 #include <array>
@@ -1074,6 +1075,7 @@ void Converter::run() {
 
 void prepare_meshes_for_mitsuba(PassContext& ctx) {
   auto one = [&](Shape& sh) {
+    if (sh.type == "bilinearmesh") bilinear_to_triangles(sh, ctx.diags, "Mitsuba");
     if (sh.type != "trianglemesh") return;
     for (const char* n : {"S", "faceIndices"})
       if (const Param* q = sh.params.find(n)) {

@@ -284,6 +284,8 @@ void upgrade_light(Light& l, DiagnosticEngine& d) {
   e.params().erase("samples");
   e.params().erase("nsamples");
   if (l.type == "exinfinite") l.type = "infinite";
+  if (l.type == "spot" && l.params.float_or("conedeltaangle", 5) > 0)
+    e.approximated({}, "spot", "spot falloff: pbrt-v3's is the fourth power of the cosine ramp, pbrt-v4's a smoothstep in cosine");
   upgrade_light_scale(e, {"L", "I"});
   if (Param* mp = e.get("mapname")) {
     // With an image, v4 takes no L: fold a uniform one into the scale.

@@ -56,7 +56,80 @@ int segments_around(double phimax) { return std::max(4, int(std::ceil(64 * phima
 
 }  // namespace
 
+// pbrt-v4's bilinear patches (shapes.h BilinearPatch: p(u, v) = lerp(v, lerp(u, p00, p10),
+// lerp(u, p01, p11)), the four vertices of patch i at indices[4i .. 4i+3], uv (0,0) (1,0)
+// (0,1) (1,1) unless given). A parallelogram is its two triangles exactly; any other patch
+// an 8 x 8 grid, with the bilinear uv (and N) at its vertices.
+static std::optional<Tessellation> tessellate_bilinear(const ParamList& p, SourceLoc loc, bool& exact) {
+  const Param* Pp = p.find("P");
+  if (!Pp || Pp->floats.size() < 12) return std::nullopt;
+  const size_t nverts = Pp->floats.size() / 3;
+  std::vector<int32_t> quads;
+  if (const Param* q = p.find("indices"); q && !q->ints.empty()) quads = q->ints;
+  else if (nverts == 4) quads = {0, 1, 2, 3};
+  if (quads.size() % 4 != 0) return std::nullopt;
+  for (int32_t i : quads)
+    if (i < 0 || size_t(i) >= nverts) return std::nullopt;
+  const Param* uvp = p.find("uv");
+  const Param* Np = p.find("N");
+  const bool has_uv = uvp && uvp->floats.size() == nverts * 2, has_n = Np && Np->floats.size() == nverts * 3;
+  auto vert = [&](const std::vector<float>& f, int32_t i, int n) {
+    Eigen::VectorXd v(n);
+    for (int k = 0; k < n; ++k) v[k] = f[size_t(i) * size_t(n) + size_t(k)];
+    return v;
+  };
+  Tessellation t;
+  std::vector<float> P, N, uv;
+  std::vector<int32_t> idx;
+  exact = true;
+  for (size_t q = 0; q < quads.size(); q += 4) {
+    const int32_t c[4] = {quads[q], quads[q + 1], quads[q + 2], quads[q + 3]};
+    Eigen::VectorXd p3[4], t2[4], n3[4];
+    for (int k = 0; k < 4; ++k) {
+      p3[k] = vert(Pp->floats, c[k], 3);
+      if (has_uv) t2[k] = vert(uvp->floats, c[k], 2);
+      else t2[k] = Eigen::Vector2d(k & 1, k >> 1);
+      if (has_n) n3[k] = vert(Np->floats, c[k], 3);
+    }
+    const double size = (p3[1] - p3[0]).norm() + (p3[2] - p3[0]).norm();
+    const bool flat = (p3[3] - p3[1] - p3[2] + p3[0]).norm() <= 1e-6 * size &&
+                      (t2[3] - t2[1] - t2[2] + t2[0]).norm() <= 1e-6;
+    const int n = flat ? 1 : 8;
+    exact = exact && flat && !has_n;
+    const int32_t base = int32_t(P.size() / 3);
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) {
+        const double u = double(i) / n, v = double(j) / n;
+        auto lerp2 = [&](const Eigen::VectorXd* a) { return ((1 - u) * a[0] + u * a[1]) * (1 - v) + ((1 - u) * a[2] + u * a[3]) * v; };
+        const Eigen::VectorXd pp = lerp2(p3), tt = lerp2(t2);
+        P.insert(P.end(), {float(pp[0]), float(pp[1]), float(pp[2])});
+        uv.insert(uv.end(), {float(tt[0]), float(tt[1])});
+        if (has_n) {
+          Eigen::Vector3d nn = lerp2(n3);
+          nn.normalize();
+          N.insert(N.end(), {float(nn[0]), float(nn[1]), float(nn[2])});
+        }
+      }
+    auto at = [&](int i, int j) { return base + int32_t(j * (n + 1) + i); };
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)  // the triangles' normal along dp/du x dp/dv, as the patch's
+        idx.insert(idx.end(), {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+  }
+  t.params.add(ParamList::make_int("indices", std::move(idx), loc));
+  t.params.add(ParamList::make_typed(ParamType::Point3, "P", std::move(P), loc));
+  if (has_n) t.params.add(ParamList::make_typed(ParamType::Normal3, "N", std::move(N), loc));
+  t.params.add(ParamList::make_typed(ParamType::Point2, "uv", std::move(uv), loc));
+  t.how = exact ? "two triangles per patch, exact" : "an 8 x 8 grid per curved patch";
+  return t;
+}
+
 std::optional<Tessellation> tessellate(const std::string& type, const ParamList& p, SourceLoc loc) {
+  if (type == "bilinearmesh") {
+    bool exact = false;
+    auto t = tessellate_bilinear(p, loc, exact);
+    if (t) t->exact = exact;
+    return t;
+  }
   const double phimax = std::clamp(double(p.float_or("phimax", 360)), 0.0, 360.0) * kPi / 180;
   if (phimax <= 0) return std::nullopt;
   if (type == "cone") {
@@ -130,6 +203,25 @@ std::optional<Tessellation> tessellate(const std::string& type, const ParamList&
     return t;
   }
   return std::nullopt;
+}
+
+}  // namespace scenec
+
+namespace scenec {
+
+void bilinear_to_triangles(Shape& sh, DiagnosticEngine& d, std::string_view target) {
+  auto t = tessellate("bilinearmesh", sh.params, sh.loc);
+  if (!t) {
+    d.warning(Group::Unsupported, sh.loc, "bilinearmesh", fmt::format("{} has no bilinearmesh, and this one has no patches: dropped", target));
+    sh.type.clear();
+    return;
+  }
+  for (auto n : {"P", "indices", "uv", "N"}) sh.params.erase(n);
+  for (auto& q : t->params.items()) sh.params.add(std::move(q));
+  sh.type = "trianglemesh";
+  if (!t->exact)
+    d.warning(Group::Approximated, sh.loc, "bilinearmesh",
+              fmt::format("{} has no bilinearmesh: curved patches as triangles ({})", target, t->how));
 }
 
 }  // namespace scenec

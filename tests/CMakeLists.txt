@@ -70,3 +70,4 @@ add_test(NAME limits COMMAND bash ${CMAKE_SOURCE_DIR}/tests/limits_test.sh $<TAR
 add_executable(render_tool render/render_tool.cpp render/prep_pbrt.cpp render/prep_mitsuba.cpp render/image_compare.cpp)
 target_link_libraries(render_tool PRIVATE scenec_frontend scenec_backend pugixml::pugixml)
 target_include_directories(render_tool PRIVATE ${CMAKE_SOURCE_DIR})
+add_test(NAME render COMMAND bash ${CMAKE_SOURCE_DIR}/tests/render/render_test.sh $<TARGET_FILE:scenec> $<TARGET_FILE:render_tool>)

@@ -8,21 +8,23 @@
 #   bash tests/render/run.sh FORMAT SCENE [TARGETS]     one scene (TARGETS: a,b,c or all)
 # Options: --out DIR (default build/render), --res N (longer side, default 64), --spp N
 # (default 64), --timeout S (per render, default 300), --keep (keep every case's images,
-# not only the failures'), --report FILE.md (the results as a document, tests/render/report.sh).
+# not only the failures'), --report FILE.md (the results as a document, tests/render/report.sh),
+# --strict (every case must pass, or be approximated where its case line says approx=TARGETS:
+# what the test suite runs).
 #
 # Per scene: a small copy is made (resolution and sample count only: tests/render/render_tool
 # prep), rendered twice in its own renderer with independent noise, converted by scenec, and
 # the conversion rendered twice in the target's renderer; render_tool compare gives the ratio
 # of the error to the joint noise floor and the luminance ratio. Results: OUT/results.tsv.
-# Exit code: 0 when every counted case passed or was reported approximated (and matched a
-# case file's expectation), 1 otherwise.
+# Exit code: 0 when no case failed, was refused by the target renderer or failed to convert
+# (with --strict: when every case passed or was approximated as its line expects), 1 otherwise.
 set -u
 top=$(cd "$(dirname "$0")/../.." && pwd)
 refs=${SCENEC_REFS:-$top/../shared/refs}
 shared=$(cd "$top/.." && pwd)/shared
 scenec=${SCENEC:-$top/build/scenec}
 tool=${RENDER_TOOL:-$top/build/tests/render_tool}
-out=$top/build/render res=64 spp=64 limit=300 keep=0 report="" mode="" cases=""
+out=$top/build/render res=64 spp=64 limit=300 keep=0 strict=0 report="" mode="" cases=""
 formats="pbrt-v3 pbrt-v4 mitsuba-0.6 mitsuba-3 lux"
 args=()
 while [ $# -gt 0 ]; do
@@ -34,6 +36,7 @@ while [ $# -gt 0 ]; do
     --spp) spp=$2; shift ;;
     --timeout) limit=$2; shift ;;
     --keep) keep=1 ;;
+    --strict) strict=1 ;;
     --report) report=$2; shift ;;
     -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
     -*) echo "render: unknown option $1" >&2; exit 2 ;;
@@ -164,7 +167,7 @@ run_scene() {
   rres=$res
   local rspp=$spp
   for o in $opts; do
-    case "$o" in res=*) rres=${o#res=} ;; spp=*) rspp=${o#spp=} ;; expect=*) expect=${o#expect=} ;; esac
+    case "$o" in res=*) rres=${o#res=} ;; spp=*) rspp=${o#spp=} ;; approx=*) expect=${o#approx=} ;; esac
   done
   [ "$targets" = all ] && targets=$(echo $formats | tr ' ' '\n' | grep -vx "$f" | paste -sd, -)
   local id ts
@@ -180,7 +183,11 @@ run_scene() {
   base=${base%.*}
   orig=$ts
   local t
-  for t in ${targets//,/ }; do run_case "$f" "$label" "$t" "$expect" "$rspp"; done
+  for t in ${targets//,/ }; do
+    local want=pass
+    [[ ",$expect," == *",$t,"* || "$expect" == all ]] && want=approximated
+    run_case "$f" "$label" "$t" "$want" "$rspp"
+  done
   if [ $keep -eq 0 ] && ! awk -F'\t' -v s="$label" '$2 == s && $4 != "pass" { bad = 1 } END { exit !bad }' "$results"; then
     rm -f "$d"/*.exr
   fi
@@ -260,6 +267,7 @@ run_case() {
   while :; do
     if ! sp=$(source_renders "$n" "$variant"); then
       record "$f" "$label" "$t" unrenderable - - - - $((SECONDS - start)) "source does not render: $(first_error "$sp"-*.log "$caselog" || echo no image)"
+      [ $strict -eq 1 ] && counted_fail=1
       return
     fi
     if ! tfile=$(convert "$n" "$t"); then
@@ -308,9 +316,11 @@ run_case() {
   fi
   [ $n -ne $5 ] && note="${note:+$note; }$n spp"
   [ -n "$b" ] && note="${note:+$note; }RGB vs spectral baseline $(echo "$m" | sed -n 's/.* baseline=\([^ ]*\) .*/\1/p') (raw ratio $(echo "$m" | sed -n 's/.* ratio_raw=\([^ ]*\) .*/\1/p'))"
-  # A case file may expect a case to be reported approximated; anything else must pass.
-  if [ "$status" != pass ] && { [ -z "$expect" ] && [ "$status" = fail ] || [ -n "$expect" ] && [ "$status" != "$expect" ]; }; then
+  [ "$status" = fail ] && counted_fail=1
+  # --strict: a case passes, or is approximated where its line expects it.
+  if [ $strict -eq 1 ] && [ "$status" != pass ] && [ "$status" != "$expect" ]; then
     counted_fail=1
+    note="${note:+$note; }expected: $expect"
   fi
   record "$f" "$label" "$t" "$status" "$ratio" "$lum" "$noise" "$wcount" $((SECONDS - start)) "$note"
 }

@@ -82,3 +82,26 @@ TEST_CASE("heightfield becomes pbrt-v3's own triangles") {
   CHECK_FALSE(tessellate("heightfield", bad, {}));
   CHECK_FALSE(tessellate("sphere", bad, {}));
 }
+
+TEST_CASE("pbrt-v4 bilinear patches: a parallelogram is its two triangles (same winding and uv), a curved one a grid") {
+  ParamList flat;
+  flat.add(ParamList::make_typed(ParamType::Point3, "P", {0, 0, 0, 2, 0, 0, 0, 1, 0, 2, 1, 0}));
+  auto t = tessellate("bilinearmesh", flat, {});
+  REQUIRE(t);
+  CHECK(t->exact);
+  CHECK(t->params.find("indices")->ints == std::vector<int32_t>{0, 1, 3, 0, 3, 2});
+  // Vertex 3 of the grid is p11 = (2, 1, 0), with uv (1, 1).
+  CHECK(t->params.find("P")->floats[9] == 2);
+  CHECK(t->params.find("uv")->floats[6] == 1);
+  // (p10 - p00) x (p11 - p00) points along +z, as the patch's dp/du x dp/dv.
+  ParamList curved;
+  curved.add(ParamList::make_typed(ParamType::Point3, "P", {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 1}));
+  auto c = tessellate("bilinearmesh", curved, {});
+  REQUIRE(c);
+  CHECK_FALSE(c->exact);
+  CHECK(c->params.find("P")->floats.size() == 81 * 3);
+  // The patch's center, p(0.5, 0.5) = (0.5, 0.5, 0.25), is vertex 40 of the 9 x 9 grid.
+  CHECK(c->params.find("P")->floats[40 * 3 + 2] == doctest::Approx(0.25));
+  ParamList none;
+  CHECK_FALSE(tessellate("bilinearmesh", none, {}));
+}
