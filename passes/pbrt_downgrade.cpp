@@ -251,18 +251,11 @@ void downgrade_light(Plugin& l, DiagnosticEngine& d) {
   // pbrt-v3 reads environment maps as equirect images: the asset plan resamples pbrt-v4's
   // equal-area one (passes/plan_assets).
   if (Param* f = e.get("filename")) f->name = "mapname";
-  // pbrt-v4's "power" of a point or spot light sets its scale to power / k_e (lights.cpp:
-  // k_e = 4 pi for a point light, 2 pi ((1 - cos start) + (cos start - cos end) / 2) for a
-  // spot), on top of the normalization above: pbrt-v3 gets that scale.
-  if (Param* pw = e.get("power"); pw && !pw->floats.empty() && pw->floats[0] > 0 && (l.type == "point" || l.type == "spot")) {
-    constexpr double kPi = 3.14159265358979323846, kDeg = kPi / 180;
-    double k_e = 4 * kPi;
-    if (l.type == "spot") {
-      const double cone = l.params.float_or("coneangle", 30), delta = l.params.float_or("conedeltaangle", 5);
-      const double end = std::cos(cone * kDeg), start = std::cos((cone - delta) * kDeg);
-      k_e = 2 * kPi * ((1 - start) + (start - end) / 2);
-    }
-    const double k = pw->floats[0] / k_e;
+  // pbrt-v4's "power" of a point or spot light multiplies its scale (photometry.hpp), on top
+  // of the normalization above: pbrt-v3 gets that scale.
+  if (auto power = pbrt_v4_power_factor(l)) {
+    const double k = *power;
+    Param* pw = e.get("power");
     Param* sc = e.get("scale");
     if (sc) for (float& v : sc->floats) v = float(v * k);
     else e.params().add(ParamList::make_typed(ParamType::Rgb, "scale", {float(k), float(k), float(k)}, pw->loc));

@@ -10,6 +10,7 @@
 #include "ir/image.hpp"
 #include "passes/lux_image_v.hpp"
 #include "passes/param_reader.hpp"
+#include "passes/photometry.hpp"
 #include "passes/plugin_edit.hpp"
 #include "passes/plugin_walk.hpp"
 
@@ -56,6 +57,14 @@ class Converter {
   void shape(Shape& sh);
   // A colour in `p` times the coloured part of a scale (a texture stays as it is).
   Param tinted(Param p, const Scale& s) {
+    if (p.type == ParamType::Blackbody && !p.floats.empty()) {
+      // LuxRender's lights take a colour (or a texture): pbrt-v3's blackbody, BlackbodyNormalized
+      // (peak 1) times its scale, as its sRGB colour at the same luminance.
+      const double T = p.floats[0], k = (p.floats.size() > 1 ? p.floats[1] : 1) * normalized_blackbody_luminance(T);
+      const auto c = blackbody_rgb(T);
+      d_.warning(Group::Approximated, p.loc, p.name, fmt::format("blackbody {} K -> its sRGB colour at the same luminance", T));
+      p = ParamList::make_typed(ParamType::Rgb, p.name, {float(c[0] * k), float(c[1] * k), float(c[2] * k)}, p.loc);
+    }
     if (s.coloured && p.type == ParamType::Rgb && p.floats.size() == 3)
       for (int i = 0; i < 3; ++i) p.floats[size_t(i)] *= s.tint[size_t(i)];
     else if (s.coloured)

@@ -89,13 +89,16 @@ class Converter {
         if (scale != 1)
           d_.warning(Group::Approximated, q->loc, p.name, "a scale on a textured value is dropped (Mitsuba 3 has no scale texture)");
         return p;
-      case ParamType::Blackbody:
-        // pbrt-v4 normalizes a blackbody to luminance 1; Mitsuba's is Planck's law.
+      case ParamType::Blackbody: {
+        // pbrt-v4 normalizes a light's blackbody to luminance 1; Mitsuba 3 has no blackbody
+        // element (its blackbody spectrum renders in spectral variants only): its sRGB colour.
+        if (q->floats.empty()) return std::nullopt;
+        const auto c = blackbody_rgb(q->floats[0]);
         d_.warning(Group::Approximated, q->loc, p.name,
-                   "blackbody: pbrt-v4 normalizes it to unit luminance, Mitsuba does not: the brightness differs");
-        p.floats.resize(1);
-        if (scale != 1) p.floats.push_back(scale);
-        return p;
+                   fmt::format("blackbody {} K -> its sRGB colour at the same luminance ({:.4g}, {:.4g}, {:.4g})", q->floats[0],
+                               c[0], c[1], c[2]));
+        return rgb(p.name, float(c[0] * scale), float(c[1] * scale), float(c[2] * scale), q->loc);
+      }
       case ParamType::Spectrum:
         if (!q->floats.empty()) {
           p.spelled_type = "wavelengths";
@@ -834,9 +837,11 @@ void Converter::area_light(AreaLight& a) {
 
 void Converter::light(Light& l) {
   forget_lookups(l);
+  const std::optional<double> power = pbrt_v4_power_factor(l);  // before the lookups are counted
   In in{l.params};
   ParamList out;
-  const float scale = float(in.num("scale").value_or(1));
+  const float scale = float(in.num("scale").value_or(1) * power.value_or(1));
+  if (power) in.consume({"power"});
   const Mat4 m = l.light_to_world.start;
   auto point = [&](std::string_view name, Vec3 def) {
     const Param* p = in.get(name);

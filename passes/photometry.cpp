@@ -32,6 +32,21 @@ double luminance(F&& spectrum) {
 
 double cie_y_bar(double nm) { return 0.821 * lobe(nm, 568.8, 46.9, 40.5) + 0.286 * lobe(nm, 530.9, 16.3, 31.1); }
 
+std::array<double, 3> blackbody_rgb(double kelvin) {
+  if (!(kelvin > 0)) return {0, 0, 0};
+  double X = 0, Y = 0, Z = 0;
+  for (int nm = 360; nm <= 830; ++nm) {
+    const double b = planck(nm, kelvin);
+    X += b * (1.056 * lobe(nm, 599.8, 37.9, 31.0) + 0.362 * lobe(nm, 442.0, 16.0, 26.7) - 0.065 * lobe(nm, 501.1, 20.4, 26.2));
+    Y += b * cie_y_bar(nm);
+    Z += b * (1.217 * lobe(nm, 437.0, 11.8, 36.0) + 0.681 * lobe(nm, 459.0, 26.0, 13.8));
+  }
+  if (!(Y > 0)) return {0, 0, 0};
+  X /= Y, Z /= Y, Y = 1;
+  return {3.2404542 * X - 1.5371385 * Y - 0.4985314 * Z, -0.9692660 * X + 1.8760108 * Y + 0.0415560 * Z,
+          0.0556434 * X - 0.2040259 * Y + 1.0572252 * Z};
+}
+
 double normalized_blackbody_luminance(double kelvin) {
   if (!(kelvin > 0)) return 0;
   const double peak_nm = 2.8977721e-3 / kelvin * 1e9;  // Wien's displacement law, as pbrt-v3
@@ -50,6 +65,19 @@ double sampled_spectrum_luminance(const std::vector<float>& pairs) {
       }
     return double(pairs[pairs.size() - 1]);
   });
+}
+
+std::optional<double> pbrt_v4_power_factor(const Plugin& l) {
+  const Param* pw = l.params.find("power");
+  if (!pw || pw->floats.empty() || !(pw->floats[0] > 0) || (l.type != "point" && l.type != "spot")) return std::nullopt;
+  constexpr double kPi = 3.14159265358979323846, kDeg = kPi / 180;
+  double k_e = 4 * kPi;
+  if (l.type == "spot") {
+    const double cone = l.params.float_or("coneangle", 30), delta = l.params.float_or("conedeltaangle", 5);
+    const double end = std::cos(cone * kDeg), start = std::cos((cone - delta) * kDeg);
+    k_e = 2 * kPi * ((1 - start) + (start - end) / 2);
+  }
+  return pw->floats[0] / k_e;
 }
 
 double camera_exposure_time(const RenderOptions& r) {

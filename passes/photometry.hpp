@@ -9,6 +9,8 @@
 // is within about 1% of the tabulated function; sums run over 360-830 nm in 1 nm steps as
 // pbrt-v3's RGBSpectrum::FromSampled does.
 #pragma once
+#include <array>
+#include <optional>
 #include <vector>
 
 #include "ir/scene.hpp"
@@ -20,7 +22,18 @@ namespace scenec {
 // ignores it. The time from the scene's camera (defaults 0 and 1: exposure 1).
 double camera_exposure_time(const RenderOptions& r);
 
+// pbrt-v4's "power" of a point or spot light: the factor its scale is multiplied by,
+// power / k_e with k_e = 4 pi (point) or 2 pi ((1 - cos start) + (cos start - cos end) / 2)
+// (spot; lights.cpp), on top of the luminance normalization. nullopt for other lights or
+// without a power.
+std::optional<double> pbrt_v4_power_factor(const Plugin& light);
+
 double cie_y_bar(double nm);
+// The linear sRGB colour (Rec. 709 primaries, D65 white) of a blackbody at `kelvin`, scaled to
+// luminance 1: what pbrt-v4 makes of a light's "blackbody" (it divides every light spectrum
+// by its luminance), for the targets that take RGB. x-bar and z-bar from the same fit;
+// XYZ to sRGB by IEC 61966-2-1's matrix.
+std::array<double, 3> blackbody_rgb(double kelvin);
 // Luminance (relative to an RGB (1,1,1) light) of pbrt-v3's BlackbodyNormalized(T).
 double normalized_blackbody_luminance(double kelvin);
 // Luminance of a sampled spectrum given as wavelength/value pairs (linear in between,

@@ -220,7 +220,9 @@ convert() {
   echo "$tfile"
   if [ ! -e "$d/$t-$1.exit" ]; then
     c=$(source_copy "$1") || return 1
-    "$scenec" "$c" --from "$f" --to "$t" -o "$tfile" --allow-outside >"$d/$t-$1.diag" 2>&1
+    # --force: converted images go beside the copy, in the mirrored tree (no input is ever
+    # overwritten; that is checked by scenec whatever the flag).
+    "$scenec" "$c" --from "$f" --to "$t" -o "$tfile" --allow-outside --force >"$d/$t-$1.diag" 2>&1
     echo $? >"$d/$t-$1.exit"
   fi
   [ "$(cat "$d/$t-$1.exit")" = 0 ]

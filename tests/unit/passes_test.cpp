@@ -183,3 +183,31 @@ TEST_CASE("sun position (PSA): the solstice noon at Greenwich, a morning, and ea
   CHECK(v3.z() == doctest::Approx(0.5));  // 3: +z up, south +x
   CHECK(v3.x() == doctest::Approx(std::sqrt(0.75)));
 }
+
+TEST_CASE("a light's blackbody as RGB: luminance 1, white near 6500 K, red when cooler; pbrt-v4's power factor") {
+  for (double T : {2000.0, 4000.0, 6500.0, 10000.0}) {
+    CAPTURE(T);
+    const auto c = blackbody_rgb(T);
+    CHECK(0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2] == doctest::Approx(1).epsilon(1e-3));  // the matrices' rounding
+  }
+  const auto d65 = blackbody_rgb(6500), warm = blackbody_rgb(2000);
+  CHECK(std::abs(d65[0] - 1) < 0.06);
+  CHECK(std::abs(d65[2] - 1) < 0.06);
+  CHECK(warm[0] > warm[1]);
+  CHECK(warm[1] > warm[2]);
+  Light point;
+  point.type = "point";
+  point.params.add(ParamList::make_float("power", {100}));
+  CHECK(pbrt_v4_power_factor(point).value() == doctest::Approx(100 / (4 * 3.14159265358979)));
+  Light spot;
+  spot.type = "spot";
+  spot.params.add(ParamList::make_float("power", {10}));
+  spot.params.add(ParamList::make_float("coneangle", {30}));
+  spot.params.add(ParamList::make_float("conedeltaangle", {0}));
+  // A hard-edged cone: k_e is its solid angle, 2 pi (1 - cos 30 degrees).
+  CHECK(pbrt_v4_power_factor(spot).value() == doctest::Approx(10 / (2 * 3.14159265358979 * (1 - std::cos(3.14159265358979 / 6)))));
+  Light distant;
+  distant.type = "distant";
+  distant.params.add(ParamList::make_float("power", {10}));
+  CHECK_FALSE(pbrt_v4_power_factor(distant).has_value());
+}

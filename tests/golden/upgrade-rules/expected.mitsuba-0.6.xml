@@ -83,7 +83,7 @@
         </transform>
         <ref id="material_4"/>
         <emitter type="area">
-            <blackbody name="radiance" temperature="6500" scale="1.7712764"/>
+            <rgb name="radiance" value="1.8455024, 1.7430062, 1.8326764"/>
         </emitter>
     </shape>
 </scene>
