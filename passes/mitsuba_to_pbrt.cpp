@@ -2,6 +2,7 @@
 
 
 #include "passes/param_reader.hpp"
+#include "passes/photometry.hpp"
 #include "passes/plugin_walk.hpp"
 #include "passes/sun_position.hpp"
 
@@ -69,6 +70,20 @@ std::optional<Param> spectrum(const Param* q, std::string name) {
 
 void report_unused(const Plugin& p, DiagnosticEngine& d, std::string_view what) {
   report_unused_params(p, d, what, "pbrt");
+}
+
+// A light's spectrum as pbrt's, into `out`. pbrt-v4 divides a light's spectrum by its
+// luminance (lights.cpp, scale /= SpectrumToPhotometric); Mitsuba's radiance is as given:
+// a sampled spectrum gets its luminance as the scale (a spectral area emitter came out about
+// 12 times too dark in pbrt-v4 without it). RGB is normalized alike in both.
+void light_spectrum(const Param* q, std::string name, ParamList& out) {
+  auto p = spectrum(q, std::move(name));
+  if (!p) return;
+  if (p->type == ParamType::Spectrum && p->floats.size() >= 4 && p->strings.empty()) {
+    const double y = sampled_spectrum_luminance(p->floats);
+    if (y > 0) out.add(ParamList::make_float("scale", {float(y)}, p->loc));
+  }
+  out.add(std::move(*p));
 }
 
 Mat4 translate(const Vec3& t) {
@@ -828,7 +843,7 @@ void Converter::shape(Shape& sh) {
 void Converter::area_light(AreaLight& a) {
   In in{a.params};
   ParamList out;
-  if (auto l = spectrum(in.get({"radiance"}), "L")) out.add(*l);
+  light_spectrum(in.get({"radiance"}), "L", out);
   if (a.type != "area") d_.warning(Group::Unsupported, a.loc, a.type, fmt::format("emitter \"{}\" on a shape: read as area", a.type));
   report_unused(a, d_, "emitter");
   a.type = "diffuse";
@@ -840,10 +855,10 @@ void Converter::light(Light& l) {
   ParamList out;
   std::string t = l.type;
   if (t == "point") {
-    if (auto i = spectrum(in.get({"intensity"}), "I")) out.add(*i);
+    light_spectrum(in.get({"intensity"}), "I", out);
     if (const Param* p = in.get({"position"})) out.add(ParamList::make_typed(ParamType::Point3, "from", p->floats, l.loc));
   } else if (t == "spot") {
-    if (auto i = spectrum(in.get({"intensity"}), "I")) out.add(*i);
+    light_spectrum(in.get({"intensity"}), "I", out);
     double cutoff = in.num({"cutoffAngle", "cutoff_angle"}).value_or(20);
     double beam = in.num({"beamWidth", "beam_width"}).value_or(cutoff * 3 / 4);
     out.add(ParamList::make_float("coneangle", {float(cutoff)}));
@@ -852,7 +867,7 @@ void Converter::light(Light& l) {
     if (in.get({"cutoffAngle", "cutoff_angle"}))
       d_.warning(Group::Approximated, l.loc, "spot", "spot falloff: Mitsuba interpolates linearly in angle, pbrt smoothly in cosine");
   } else if (t == "directional") {
-    if (auto e = spectrum(in.get({"irradiance"}), "L")) out.add(*e);
+    light_spectrum(in.get({"irradiance"}), "L", out);
     Vec3 dir(0, 0, 1);
     dir = three_values(in.get({"direction"}), dir);
     out.add(ParamList::make_typed(ParamType::Point3, "from", {0, 0, 0}));
@@ -904,7 +919,7 @@ void Converter::light(Light& l) {
     }
     t = "distant";
   } else if (t == "constant") {
-    if (auto r = spectrum(in.get({"radiance"}), "L")) out.add(*r);
+    light_spectrum(in.get({"radiance"}), "L", out);
     t = "infinite";
   } else if (t == "envmap") {
     if (auto f = in.str({"filename"})) out.add(ParamList::make_string("filename", {*f}, l.loc));
