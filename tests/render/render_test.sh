@@ -11,4 +11,4 @@ if [ ! -x "$refs/bin/pbrt" ]; then
 fi
 export SCENEC=$1 RENDER_TOOL=$2
 out=${3:-$(dirname "$1")/render-fast}
-bash "$here/run.sh" --strict --cases "$here/cases/fast.txt" --out "$out" --report "$out/results.md"
+report_command="bash tests/render/run.sh --strict --cases tests/render/cases/fast.txt --report FILE" bash "$here/run.sh" --strict --cases "$here/cases/fast.txt" --out "$out" --report "$out/results.md"

@@ -363,6 +363,6 @@ case "$mode" in
       run_scene "$f" "$p" all ""
     done < <(entry_scenes) ;;
 esac
-[ -n "$report" ] && bash "$(dirname "$0")/report.sh" "$results" >"$report"
+[ -n "$report" ] && bash "$(dirname "$0")/report.sh" "$results" "${report_command:-bash tests/render/run.sh --all --report docs/render-results.md}" >"$report"
 awk -F'\t' 'NR > 1 { n[$4]++ } END { s = ""; for (k in n) s = s " " k " " n[k]; print "render: cases:" s }' "$results"
 exit $counted_fail
