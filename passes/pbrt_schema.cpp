@@ -63,6 +63,7 @@ Tables load(std::string_view text) {
     if (auto c = category_from(cat)) {
       auto& ps = t.by_category[size_t(*c)][plugin];
       ps.plugin = plugin;
+      if (type == "-" && name == "-") continue;  // a plugin that reads no parameter
       size_t a = def.find_first_not_of(' ');
       ps.params.push_back({type, name, a == std::string::npos ? "" : def.substr(a)});
     }

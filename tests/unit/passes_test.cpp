@@ -211,3 +211,30 @@ TEST_CASE("a light's blackbody as RGB: luminance 1, white near 6500 K, red when 
   distant.params.add(ParamList::make_float("power", {10}));
   CHECK_FALSE(pbrt_v4_power_factor(distant).has_value());
 }
+
+TEST_CASE("pbrt-v3 -> v4: a gray spectrum windy or wrinkled texture is a float one scaling white (pbrt-v4 has them as float only)") {
+  auto p = test::parse_pbrt("WorldBegin\nTexture \"w\" \"spectrum\" \"wrinkled\" \"float roughness\" [0.7]\n"
+                            "Material \"matte\" \"texture Kd\" \"w\"\nShape \"sphere\"\nWorldEnd\n",
+                            "s.pbrt", Dialect::PbrtV3);
+  REQUIRE(p->ok);
+  PassContext ctx{p->scene, p->diags};
+  pbrt_upgrade(ctx);
+  const Scene& s = p->scene;
+  const uint32_t w = s.find_texture("w"), f = s.find_texture("w-pattern");
+  REQUIRE(w != kNone);
+  REQUIRE(f != kNone);
+  CHECK(s.textures[w].type == "scale");
+  CHECK(s.textures[w].params.find("scale")->strings[0] == "w-pattern");
+  CHECK(s.textures[f].cls == Texture::Class::Float);
+  CHECK(s.textures[f].type == "wrinkled");
+  CHECK(s.textures[f].params.get_float("roughness") == 0.7f);
+  // The pattern is defined before the texture that uses it.
+  auto position = [&](uint32_t texture) {
+    for (size_t i = 0; i < s.order.size(); ++i)
+      if (s.order[i].kind == EntityRef::Kind::Texture && s.order[i].index == texture) return i;
+    return s.order.size();
+  };
+  CHECK(position(f) < position(w));
+  CHECK(position(w) < s.order.size());
+  CHECK(p->diagnostics().find("pbrt-v4 has no spectrum texture") == std::string::npos);
+}
