@@ -439,9 +439,11 @@ void split_gray_spectrum_textures(Scene& s) {
     t.params.add(ParamList::make_texture("scale", pattern.name, t.loc));
     const uint32_t at = uint32_t(s.textures.size());
     s.textures.push_back(std::move(pattern));
+    // Printed just before its user; a texture carried into a window from an earlier one
+    // (not in this window's order) was printed there, and so was its pattern.
     auto it = std::find_if(s.order.begin(), s.order.end(),
                            [&](const EntityRef& e) { return e.kind == EntityRef::Kind::Texture && e.index == i; });
-    s.order.insert(it, EntityRef{EntityRef::Kind::Texture, at});
+    if (it != s.order.end()) s.order.insert(it, EntityRef{EntityRef::Kind::Texture, at});
   }
 }
 
