@@ -4,17 +4,7 @@
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 packages="build-essential cmake ninja-build git gzip tao-pegtl-dev libpugixml-dev libeigen3-dev doctest-dev libspdlog-dev libfmt-dev libcli11-dev zlib1g-dev libopenexr-dev libstb-dev libjpeg62-turbo-dev"
-missing=""
-for p in $packages; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
-done
-if [ -n "$missing" ]; then
-  echo "scenec: installing:$missing"
-  sudo=""
-  [ "$(id -u)" -eq 0 ] || sudo="sudo"
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq $missing >/dev/null
-fi
+bash "$top/driver/apt-install-missing.sh" $packages
 [ -n "${SCENEC_DEPS_ONLY:-}" ] && exit 0  # tests/fuzz/run.sh builds with clang itself
 build="${SCENEC_BUILD_DIR:-$top/build}"
 cmake -S "$top" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release ${SCENEC_CMAKE_ARGS:-} >/dev/null

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "passes/lux_distant.hpp"
 #include "passes/lux_image_v.hpp"
 #include "passes/param_reader.hpp"
 #include "passes/plugin_edit.hpp"
@@ -719,13 +720,9 @@ void Converter::light(Light& l) {
     out.add(ParamList::make_float("coneangle", {float(cone)}, l.loc));
     out.add(ParamList::make_float("conedeltaangle", {float(delta)}, l.loc));
   } else if (t == "distant") {
-    // LuxRender 1.6 gives its distant light the irradiance L gain / (2 pi (1 - cos theta)), a
-    // cone of half-angle theta (degrees) read as a pdf; theta 0 is a cone of 1 - cos = 2^-16
-    // (MachineEpsilon::E(1), its smallest epsilon; measured: 10,423 times pbrt's irradiance
-    // for the same L, 2^16 / 2 pi = 10,430). pbrt's L is the irradiance.
+    // LuxRender's irradiance is L gain over its cone (lux_distant.hpp).
     const double theta = in.num({"theta"}).value_or(0);
-    const double cone = theta > 0 ? 1 - std::cos(float(theta * kPi / 180)) : std::ldexp(1.0, -16);
-    gain /= 2 * kPi * cone;
+    gain /= lux_distant_cone(theta);
     if (theta > 0)
       d_.warning(Group::Approximated, l.loc, "theta",
                  fmt::format("a distant light of {:g} degrees: pbrt's is a single direction (the same irradiance, sharper shadows)", theta));

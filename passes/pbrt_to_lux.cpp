@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "ir/image.hpp"
+#include "passes/lux_distant.hpp"
 #include "passes/lux_image_v.hpp"
 #include "passes/param_reader.hpp"
 #include "passes/photometry.hpp"
@@ -56,15 +57,21 @@ class Converter {
   void area_light(AreaLight& a);
   void shape(Shape& sh);
   // A colour in `p` times the coloured part of a scale (a texture stays as it is).
-  Param tinted(Param p, const Scale& s) {
+  // A light's colour as LuxRender takes it (a colour or a texture).
+  Param lux_colour(Param p) {
     if (p.type == ParamType::Blackbody && !p.floats.empty()) {
-      // LuxRender's lights take a colour (or a texture): pbrt-v3's blackbody, BlackbodyNormalized
-      // (peak 1) times its scale, as its sRGB colour at the same luminance.
+      // pbrt-v3's blackbody, BlackbodyNormalized (peak 1) times its scale, as its sRGB colour
+      // at the same luminance.
       const double T = p.floats[0], k = (p.floats.size() > 1 ? p.floats[1] : 1) * normalized_blackbody_luminance(T);
       const auto c = blackbody_rgb(T);
       d_.warning(Group::Approximated, p.loc, p.name, fmt::format("blackbody {} K -> its sRGB colour at the same luminance", T));
       p = ParamList::make_typed(ParamType::Rgb, p.name, {float(c[0] * k), float(c[1] * k), float(c[2] * k)}, p.loc);
     }
+    return p;
+  }
+
+  Param tinted(Param p, const Scale& s) {
+    p = lux_colour(std::move(p));
     if (s.coloured && p.type == ParamType::Rgb && p.floats.size() == 3)
       for (int i = 0; i < 3; ++i) p.floats[size_t(i)] *= s.tint[size_t(i)];
     else if (s.coloured)
@@ -479,9 +486,8 @@ void Converter::light(Light& l) {
     colour("L", {1, 1, 1});
     for (const char* n : {"from", "to"})
       if (auto q = renamed(in.get({n}), n)) out.add(*q);
-    // LuxRender 1.6's distant light (theta 0) has the irradiance L gain / (2 pi 2^-16)
-    // (lux_to_pbrt.cpp says why): the gain makes it pbrt's L.
-    distant_gain = float(2 * std::numbers::pi * std::ldexp(1.0, -16));
+    // LuxRender's irradiance is L gain over its cone (lux_distant.hpp; theta 0 here).
+    distant_gain = float(lux_distant_cone(0));
   } else if (t == "infinite") {
     colour("L", {1, 1, 1});
     if (auto m = renamed(in.get({"mapname"}), "mapname")) out.add(*m);

@@ -6,13 +6,4 @@ top=$(cd "$(dirname "$0")/../.." && pwd)
 refs=${SCENEC_REFS:-$top/../shared/refs}
 [ -x "$refs/bin/luxconsole" ] || exit 0
 packages="libopenimageio2.4 libboost-thread1.74.0 libboost-program-options1.74.0 libboost-filesystem1.74.0 libboost-serialization1.74.0 libboost-iostreams1.74.0 libboost-regex1.74.0 libfftw3-double3 libgomp1 libtiff6 libpng16-16 libjpeg62-turbo libopenexr-3-1-30"
-missing=""
-for p in $packages; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
-done
-[ -z "$missing" ] && exit 0
-echo "scenec: installing for LuxRender:$missing"
-sudo=""
-[ "$(id -u)" -eq 0 ] || sudo="sudo"
-$sudo apt-get update -qq
-DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq $missing >/dev/null
+bash "$top/driver/apt-install-missing.sh" $packages
