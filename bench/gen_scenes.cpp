@@ -1,9 +1,9 @@
-// Generates the benchmark scenes of issue #2 (deterministic, no randomness beyond a fixed LCG):
+// Generates the benchmark scenes (deterministic, no randomness beyond a fixed LCG):
 //   meshes  ~SIZE MB of pbrt-v3 inline triangle meshes, numbers printed as real exporters do
 //           (%g, %.9g, Windows three-digit exponents), half the meshes on one line each;
 //   blocks  N small blocks: AttributeBegin, Translate/Rotate/Scale, Material, Shape sphere;
 //   objs    a Mitsuba 3 scene of ~SIZE MB of OBJ meshes, written next to it (OUT-N.obj):
-//           the meshes a conversion from Mitsuba reads itself (issue #5: only the largest
+//           the meshes a conversion from Mitsuba reads itself (only the largest
 //           may be held at once).
 //   names   pbrt-v4: N named materials, media and objects, each used by name (NamedMaterial,
 //           MediumInterface, ObjectInstance): name lookups (bench/names.sh);

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Speed and memory of scenec against the ceiling (split on white space + from_chars), on the
-# two generated scenes of issue #2. Prints a table; asserts nothing.
+# two generated scenes. Prints a table; asserts nothing.
 #   bash bench/run.sh [WORKDIR] [MESH_MB=300] [BLOCKS=100000]
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)

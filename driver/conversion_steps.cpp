@@ -42,7 +42,7 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
   const bool per_window = stage != PassStage::Merged;
   if (stage == PassStage::Merged && !merges_windows(o)) return;
   const Dialect input_dialect = source;
-  // Nothing outside the input's folder tree is read unless --allow-outside (issue #7).
+  // Nothing outside the input's folder tree is read unless --allow-outside.
   const ReadPolicy reads = read_policy(o, input);
   // The files the input names, before any pass renames one: none may be written over.
   if (writing && per_window) {
@@ -102,7 +102,7 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
   };
   if (source == Dialect::Lux) {
     // LuxRender written back as LuxRender: as read, checked against LuxRender's parameter
-    // tables (conversions to and from it: issue #4).
+    // tables (conversions to and from it).
     pm.add("check-lux-params", check_pbrt_params);
   } else if (mitsuba_in && is_mitsuba_target(o)) {
     const Dialect t = mitsuba_target(o);

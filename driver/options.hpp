@@ -33,7 +33,7 @@ struct Options {
   bool quiet = false, verbose = false;
   unsigned threads = 2;
   std::string mesh_format = "keep";  // keep | ply
-  std::string assets = "convert";  // reference | convert | copy (issue #5)
+  std::string assets = "convert";  // reference | convert | copy
   bool force = false;              // assets may be written into the input's folder
   std::string includes = "flatten";  // flatten | keep | split (LuxRender .lxs + .lxm + .lxo)
   size_t ply_min_triangles = 64;

@@ -1,4 +1,4 @@
-// A one-line progress display on stderr for long conversions (issue #5): shown only when
+// A one-line progress display on stderr for long conversions: shown only when
 // stderr is a terminal and not under -q, redrawn at most ten times a second, and erased
 // when the work is done, so logs and pipes never see it.
 #pragma once

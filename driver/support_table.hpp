@@ -1,4 +1,4 @@
-// The support table (issue #3, item 6): what becomes of every plugin of every source
+// The support table: what becomes of every plugin of every source
 // format in every target, found by converting a one-plugin scene with the same passes the
 // command line runs and reading the diagnostics: converted exactly (no diagnostic),
 // approximated (-Wapproximated) or not carried (-Wunsupported). Generated from the code,

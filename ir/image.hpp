@@ -1,4 +1,4 @@
-// An image's pixels as the asset layer needs them (issue #5): read only when a file must be
+// An image's pixels as the asset layer needs them: read only when a file must be
 // converted for the target or an environment map resampled. Everything else in a scene
 // stays a reference (DESIGN.md §2, "model only what a scene needs").
 #pragma once

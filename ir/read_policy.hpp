@@ -1,4 +1,4 @@
-// Where scenec may read (issue #7): by default only inside the input scene's folder tree,
+// Where scenec may read: by default only inside the input scene's folder tree,
 // so that a scene cannot make a conversion read /etc/passwd or a neighbour's files
 // (`--allow-outside` lifts it). Paths are compared after resolving symlinks and `..`: a link
 // inside the tree that points out of it is outside.

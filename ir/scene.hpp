@@ -62,7 +62,7 @@ struct Light : Plugin {
   AnimatedTransform light_to_world;
   std::string medium;  // the outside medium at the light
   std::string group;   // LuxRender's LightGroup ("": the default group)
-  // An environment map's image as the source renderer reads it (issue #5), set before any
+  // An environment map's image as the source renderer reads it, set before any
   // conversion (passes/mark_environment_maps): its layout, and what its values mean:
   // env_gamma 0 = the file's own encoding (8-bit values sRGB-decoded, floats linear);
   // g > 0 = every value raised to g (pbrt-v3 reads 8-bit maps raw: 1; LuxRender's "gamma").
@@ -162,14 +162,14 @@ struct Scene {
   // resolves it, absolute and with links resolved: noted before any pass renames one, so
   // that no file of the output is written over one (passes/plan_assets).
   std::vector<std::string> referenced_files;
-  // Files the scene references that the asset plan copies next to the output (issue #5):
+  // Files the scene references that the asset plan copies next to the output:
   // `from` as found, `to` relative to the output scene's folder (what the scene now says).
   struct AssetCopy {
     std::string from, to;
     SourceLoc loc;
   };
   std::vector<AssetCopy> asset_copies;
-  // Image files the plan converts for the target (issue #5): read `from`, decode its values
+  // Image files the plan converts for the target: read `from`, decode its values
   // as the source renderer does (`gamma`, as Light::env_gamma), resample it from one layout
   // to the other when they differ, and write `format` at `to` (relative to the output's folder).
   struct AssetConversion {

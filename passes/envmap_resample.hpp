@@ -1,4 +1,4 @@
-// Environment maps between parameterizations (issue #5, DESIGN.md §3 "envmap → pbrt-v4"):
+// Environment maps between parameterizations:
 // pbrt-v4 reads a square equal-area octahedral map (Clarberg's mapping, as pbrt-v4's
 // EqualAreaSquareToSphere), the others an equirectangular one. Both maps are in pbrt's
 // light frame (+z up; equirect u = φ/2π with φ = atan2(y, x), v = θ/π, row 0 at θ = 0), so

@@ -1,4 +1,4 @@
-// --mesh-format=inline (issue #5): PLY meshes a scene references become inline triangle
+// --mesh-format=inline: PLY meshes a scene references become inline triangle
 // meshes, so that the scene is one self-contained text file. The file is read by the
 // caller's `read` (the passes do not depend on the mesh readers); a file that cannot be
 // read is reported and its reference kept.

@@ -1,4 +1,4 @@
-// Mitsuba 0.6 <-> Mitsuba 3 (issue #3, item 2). Mitsuba 3's own upgrade only renames
+// Mitsuba 0.6 <-> Mitsuba 3. Mitsuba 3's own upgrade only renames
 // camelCase properties to snake_case; Mitsuba 3.8 then refuses what it cannot load
 // (Bitterli's Cornell box: `ldrfilm`, the `sobol` sampler, `strictNormals`). This pass
 // renames too, and replaces every plugin and parameter the other version lacks by its

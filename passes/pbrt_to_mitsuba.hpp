@@ -1,4 +1,4 @@
-// pbrt-v4 -> Mitsuba 3 (issue #3, item 3, pbrt to Mitsuba): the scene in pbrt-v4's
+// pbrt-v4 -> Mitsuba 3: the scene in pbrt-v4's
 // vocabulary (a pbrt-v3 scene is upgraded first) rewritten in Mitsuba 3's, following
 // DESIGN.md §3: camera frame, fov on the shorter axis, maxdepth + 1, materials wrapped in
 // twosided (pbrt's are two-sided, Mitsuba's are not), roughness as alpha, checkerboard with

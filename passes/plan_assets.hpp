@@ -1,4 +1,4 @@
-// The asset plan (issue #5): for every file the scene references (images, environment maps,
+// The asset plan: for every file the scene references (images, environment maps,
 // normal maps, meshes, IES profiles) decide whether the output references it, copies it
 // next to the output, or converts it for the target, and rewrite the reference to match.
 // Decided here; carried out by the driver with the rest of the output (every file written

@@ -1,4 +1,4 @@
-// Asset planning for Mitsuba's OBJ and .serialized shapes (issue #3, item 4): pbrt reads
+// Asset planning for Mitsuba's OBJ and .serialized shapes: pbrt reads
 // neither, so each one is read (relative to the scene file that names it, as Mitsuba resolves it) and
 // becomes a binary PLY next to the output, with Mitsuba's conventions applied: texture v
 // flipped unless flip_tex_coords is false, normals dropped with face_normals, and

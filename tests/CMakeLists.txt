@@ -47,7 +47,7 @@ add_test(NAME cli COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli_test.sh $<TARGET_FI
 add_test(NAME stream COMMAND bash ${CMAKE_SOURCE_DIR}/tests/stream_test.sh $<TARGET_FILE:scenec>)
 add_test(NAME support-table COMMAND bash ${CMAKE_SOURCE_DIR}/tests/support_table_test.sh $<TARGET_FILE:scenec>)
 
-# Fuzz targets (issue #7, tests/fuzz/): always built into fuzz_replay, with which the suite
+# Fuzz targets: always built into fuzz_replay, with which the suite
 # replays every kept input and the seeds; with SCENEC_FUZZ (clang: tests/fuzz/run.sh) also
 # as libFuzzer binaries, one per target.
 add_library(scenec_fuzz_targets STATIC fuzz/fuzz_targets.cpp)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The asset plan end to end (issue #5): scenes with images the tests make themselves,
+# The asset plan end to end: scenes with images the tests make themselves,
 # converted to every target; then every corpus scene that references images.
 # Checks: what each target cannot read (or reads in another layout or encoding) is converted
 # next to the output, every reference in the output names a file that exists and that our

@@ -108,7 +108,7 @@ mkdir -p "$tmp/ain/textures" "$tmp/aout"
 printf 'PNG' >"$tmp/ain/textures/red.png"
 printf 'PNG2' >"$tmp/shared.png"
 printf 'WorldBegin\nTexture "t" "spectrum" "imagemap" "string filename" "textures/red.png"\nTexture "u" "spectrum" "imagemap" "string filename" "../shared.png"\nTexture "w" "spectrum" "imagemap" "string filename" "missing.png"\nMaterial "matte" "texture Kd" "t"\nShape "sphere"\n' >"$tmp/ain/s.pbrt"
-# A file outside the input's folder is not read by default (issue #7): referenced, reported.
+# A file outside the input's folder is not read by default: referenced, reported.
 check assets-outside 0 "$scenec" "$tmp/ain/s.pbrt" --to pbrt-v4 -o "$tmp/aout0/s.pbrt" --assets=copy
 contains assets-outside-says '"../shared.png" is outside the input'"'"'s folder'
 [ ! -e "$tmp/aout0/assets/shared.png" ] && grep -q '"../shared.png"' "$tmp/aout0/s.pbrt" && pass=$((pass + 1)) ||

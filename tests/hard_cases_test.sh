@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The numerical hard cases of corpus/hard-cases (issue #6): each converted to every other
+# The numerical hard cases of corpus/hard-cases: each converted to every other
 # format and back to pbrt-v4, and `scenec diff` of the source and the round trip must agree
 # within the tolerance (default 1e-5: float precision printed, read back in double; a case
 # states its own bound in a "# diff-tolerance:" line, with why). A case's "# expect T: diag

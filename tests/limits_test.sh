@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Limits (issue #7): each hostile or broken input gets a located error (file:line:col) and
+# Limits: each hostile or broken input gets a located error (file:line:col) and
 # exit code 1, or converts; never a crash, a hang or a file written from it. Inputs are
 # generated here. (Include depth and cycles, gzip expansion and 100,000 nested blocks in
 # the parser are also unit tests: tests/unit/frontend_test.cpp.)

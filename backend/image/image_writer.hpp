@@ -1,4 +1,4 @@
-// Encodes an Image as a file's bytes (issue #5): OpenEXR through OpenEXR (half or float
+// Encodes an Image as a file's bytes: OpenEXR through OpenEXR (half or float
 // channels, as the image's precision asks), PFM with our own writer, and PNG, JPEG, TGA,
 // BMP and Radiance HDR through stb_image_write. The caller writes the bytes (atomically,
 // with the rest of the output). It does not choose formats: the asset plan does.

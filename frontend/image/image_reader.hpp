@@ -1,4 +1,4 @@
-// Reads the image files scenes reference (issue #5): OpenEXR through OpenEXR, PFM with our
+// Reads the image files scenes reference: OpenEXR through OpenEXR, PFM with our
 // own reader (a header and raw floats), JPEG through libjpeg-turbo (jpeg_decoder.hpp), and
 // PNG, TGA, BMP and Radiance HDR (and JPEG headers) through stb_image. The format is taken from the file's bytes, not its name. 8- and 16-bit files
 // keep their code values (Image::Encoding::Srgb); EXR, PFM and HDR are linear floats.

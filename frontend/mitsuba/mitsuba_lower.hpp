@@ -1,4 +1,4 @@
-// The Mitsuba frontend's last stage (issue #3): the expanded XML tree lowered into the IR
+// The Mitsuba frontend's last stage: the expanded XML tree lowered into the IR
 // in the Mitsuba dialect, losslessly. Plugins keep Mitsuba's type and parameter names (as
 // the file wrote them: camelCase in 0.x, snake_case in 2/3); objects nested in others
 // (a bsdf in a twosided, a texture in a bsdf) become entities of their own with derived

@@ -1,4 +1,4 @@
-// The first stage of the Mitsuba frontend (issue #3): the scene XML read with pugixml and
+// The first stage of the Mitsuba frontend: the scene XML read with pugixml and
 // expanded into one tree, as Mitsuba's own loader sees it before it builds plugins:
 // <include> spliced in (relative to the including file; cycles and depth checked),
 // <default> and -D parameters applied to `$name` in attribute values, ids collected

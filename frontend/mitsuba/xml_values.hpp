@@ -1,4 +1,4 @@
-// Values of Mitsuba scene XML (issue #3, second stage): numbers and number lists (commas
+// Values of Mitsuba scene XML: numbers and number lists (commas
 // or spaces), booleans, colors, spectra, and <transform> children composed in Mitsuba's
 // order. Pure functions over the XML tree; errors are reported at the node.
 #pragma once

@@ -1,4 +1,4 @@
-// What a renderer would see of a scene, for `scenec diff` (issue #6): the camera's primary
+// What a renderer would see of a scene, for `scenec diff`: the camera's primary
 // rays, every shape's world-space surface (bounds, area, centroid, emitting side), every
 // emitter's placement and strength, environment-map orientation and each shape's material,
 // all from a scene in pbrt-v4's vocabulary (the diff lowers both scenes there first).

@@ -1,4 +1,4 @@
-// Compares what a renderer would see of two scenes (`scenec diff`, issue #6): shapes and
+// Compares what a renderer would see of two scenes (`scenec diff`): shapes and
 // emitters are matched between the scenes by where they are and how big they are (so a
 // rectangle one format lowered to a mesh still meets its rectangle), then every quantity's
 // largest difference is reported against a tolerance.

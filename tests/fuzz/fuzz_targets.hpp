@@ -1,4 +1,4 @@
-// The fuzz targets (issue #7): each takes any bytes and must return without a crash, a
+// The fuzz targets: each takes any bytes and must return without a crash, a
 // hang, a sanitizer report or memory out of proportion to its input. They are built two
 // ways: as libFuzzer binaries with clang (tests/fuzz/run.sh, one per target), and into
 // fuzz_replay, which the test suite runs over every input kept in tests/fuzz/regressions/

@@ -1,4 +1,4 @@
-// `scenec diff` (issue #6): the differences a renderer would show are found, and equal
+// `scenec diff`: the differences a renderer would show are found, and equal
 // scenes written differently agree.
 #include <doctest/doctest.h>
 

@@ -1,4 +1,4 @@
-// Environment-map resampling (issue #5): the equal-area map is pbrt-v4's, the resampling
+// Environment-map resampling: the equal-area map is pbrt-v4's, the resampling
 // conserves power, and the brightest texel's direction survives a round trip.
 #include <doctest/doctest.h>
 

@@ -1,4 +1,4 @@
-// Image files (issue #5): every format we write reads back to the same values, 8-bit
+// Image files: every format we write reads back to the same values, 8-bit
 // files keep their code values (sRGB stays sRGB), float files stay linear, the format is
 // taken from the bytes, and broken files are errors, never crashes.
 #include <doctest/doctest.h>

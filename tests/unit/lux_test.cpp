@@ -1,4 +1,4 @@
-// LuxRender 1.x (issue #4, first part): its grammar, the frontend's LuxRender directives and
+// LuxRender 1.x: its grammar, the frontend's LuxRender directives and
 // conventions, and LuxRender -> LuxRender lossless in the IR (also on every corpus scene).
 #include <doctest/doctest.h>
 

@@ -1,4 +1,4 @@
-// Mitsuba XML lowered into the IR (issue #3, third stage): lossless, camera in the IR's
+// Mitsuba XML lowered into the IR: lossless, camera in the IR's
 // frame. Bitterli's Cornell box exists in both formats: its camera must come out equal.
 #include <doctest/doctest.h>
 

@@ -1,5 +1,5 @@
-// Mitsuba values and transforms, and the first piece of the accuracy oracle (issue #3,
-// item 5): Bitterli's scenes exist in both formats; his pbrt camera must equal the one
+// Mitsuba values and transforms, and the first piece of the accuracy oracle:
+// Bitterli's scenes exist in both formats; his pbrt camera must equal the one
 // DESIGN.md's rule gives from his Mitsuba camera: world->camera = diag(-1,1,1)·toWorld⁻¹,
 // and pbrt fov = A > 1 ? 2·atan(tan(fx/2)/A) : fx.
 #include <doctest/doctest.h>

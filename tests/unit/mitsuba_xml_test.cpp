@@ -1,5 +1,5 @@
 // The Mitsuba XML stage: includes, defaults and $substitution, ids and refs, and the
-// located errors (issue #3, first stage).
+// located errors.
 #include <doctest/doctest.h>
 
 #include <filesystem>

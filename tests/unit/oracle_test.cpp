@@ -1,4 +1,4 @@
-// The accuracy oracle (issue #3, item 5): Bitterli's scenes exist in both formats. Every
+// The accuracy oracle: Bitterli's scenes exist in both formats. Every
 // pair's Mitsuba file converted to pbrt-v3 must give his pbrt file's camera, fov, material
 // mapping, emitters and shapes, except where DESIGN.md §3 says his mapping is wrong
 // (kKnownDifferences). The largest error per quantity is printed: the README's accuracy
