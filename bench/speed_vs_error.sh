@@ -1,14 +1,18 @@
 #!/usr/bin/env bash
-# Speed against error (issue #6): every scene of corpus/ and of ../shared/corpus (when
+# Speed against error: every scene of corpus/ and of ../shared/corpus (when
 # present) converted to each other format; the conversion's wall time, and `scenec diff` of
 # the source and the output (largest relative difference over every quantity but film size
 # and material class; material classes that differ and items on one side only are counted
 # apart). Bitterli's Mitsuba scenes are also diffed against his own pbrt files. The trades
-# scenec offers (issue #6): mesh format, number of digits, and per conversion whether
+# scenec offers: mesh format, number of digits, and per conversion whether
 # --materials=exact (exact-only material mapping) would have converted it. Corpus scenes
 # share files across folders (../geometry/...): they are converted with --allow-outside.
+# Beside scenec diff's error, the renderers' own where the render comparison has rendered the
+# case (tests/render/run.sh --all; its results.tsv, RENDER_RESULTS, default
+# build/render/results.tsv): the error over the joint noise floor and the luminance ratio of
+# the converted scene rendered in the target's renderer against the source in its own.
 # Writes bench/results/speed-vs-error.{csv,md,svg}; asserts nothing.
-#   bash bench/speed_vs_error.sh [MAX_SCENES]
+#   [RENDER_RESULTS=FILE] bash bench/speed_vs_error.sh [MAX_SCENES]
 set -u
 top=$(cd "$(dirname "$0")/.." && pwd)
 scenec="$top/build/scenec"
@@ -18,7 +22,16 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 mkdir -p "$out"
 csv="$out/speed-vs-error.csv"
-echo "scene,from,to,seconds,input_bytes,max_error,worst_quantity,material_mismatches,unmatched,material_param_error,diff_exit,exact_materials_ok" >"$csv"
+echo "scene,from,to,seconds,input_bytes,max_error,worst_quantity,material_mismatches,unmatched,material_param_error,diff_exit,exact_materials_ok,render_status,render_ratio,render_lum" >"$csv"
+renders=${RENDER_RESULTS:-$top/build/render/results.tsv}
+
+# render_of LABEL TARGET: the render comparison's status, ratio and luminance for a case
+# ("-" where it has not rendered it). Labels are the harness's: corpus/... for both corpora.
+render_of() {
+  if [ ! -f "$renders" ]; then echo "-,-,-"; return; fi
+  awk -F'\t' -v s="$1" -v t="$2" '$2 == s && $3 == t { printf "%s,%s,%s", $4, $5, $6; found = 1; exit }
+    END { if (!found) printf "-,-,-" }' "$renders"
+}
 
 # The figures of one diff report (our JSON: one quantity per line).
 figures() {
@@ -72,7 +85,7 @@ while IFS= read -r f; do
     # The other end of the material trade: would exact-only mapping have converted it?
     timeout 120 "$scenec" "$f" --to "$t" --lint --materials=exact -q --allow-outside >/dev/null 2>&1 && exact=1 || exact=0
     rel=${f#"$top/"}
-    echo "\"$rel\",$from,$t,$(awk -v a="$s" -v b="$e" 'BEGIN{printf "%.4f", (b - a) / 1e9}'),$(stat -c %s "$f"),$(figures "$tmp/d.json"),$rc,$exact" >>"$csv"
+    echo "\"$rel\",$from,$t,$(awk -v a="$s" -v b="$e" 'BEGIN{printf "%.4f", (b - a) / 1e9}'),$(stat -c %s "$f"),$(figures "$tmp/d.json"),$rc,$exact,$(render_of "${rel#../shared/}" "$t")" >>"$csv"
     rm -rf "$tmp/$n-$t"
   done
 done < <(scenes | sort)
@@ -131,14 +144,21 @@ done
 awk -F, 'NR > 1 {
     k = $2 " → " $3; c[k]++; t[k, c[k]] = $4; er[k, c[k]] = $6; mm[k] += $8; un[k] += $9; tt[k] += $4
     if ($6 + 0 > w[k]) { w[k] = $6 + 0; wn[k] = $1 " (" $7 ")" }
+    # The renders: decided cases only (a source its renderer cannot render has no figure).
+    if ($14 != "-" && $14 != "") {
+      rn[k]++; if ($13 == "pass") rp[k]++; else if ($13 == "approximated") ra[k]++
+      if ($14 + 0 > rw[k]) rw[k] = $14 + 0
+      if (rl[k] == "" || ($15 - 1)^2 > (rl[k] - 1)^2) rl[k] = $15
+    }
   }
   function median(arr, k, n,   i, j, v, x) { for (i = 1; i <= n; ++i) v[i] = arr[k, i] + 0
     for (i = 2; i <= n; ++i) { x = v[i]; for (j = i - 1; j > 0 && v[j] > x; --j) v[j + 1] = v[j]; v[j + 1] = x }
     return n % 2 ? v[(n + 1) / 2] : (v[n / 2] + v[n / 2 + 1]) / 2 }
   END {
-    print "| direction | scenes | total s | median s | median error | largest error (where) | material classes differing | items on one side |"
-    print "|---|---|---|---|---|---|---|---|"
-    for (k in c) printf "| %s | %d | %.2f | %.4f | %.2g | %.2g %s | %d | %d |\n", k, c[k], tt[k], median(t, k, c[k]), median(er, k, c[k]), w[k], wn[k], mm[k], un[k]
+    print "| direction | scenes | total s | median s | median error | largest error (where) | material classes differing | items on one side | rendered: pass / approximated / other | worst render ratio | worst render luminance |"
+    print "|---|---|---|---|---|---|---|---|---|---|---|"
+    for (k in c) printf "| %s | %d | %.2f | %.4f | %.2g | %.2g %s | %d | %d | %s | %s | %s |\n", k, c[k], tt[k], median(t, k, c[k]), median(er, k, c[k]), w[k], wn[k], mm[k], un[k],
+      (rn[k] ? sprintf("%d / %d / %d", rp[k], ra[k], rn[k] - rp[k] - ra[k]) : "–"), (rn[k] ? sprintf("%.3g", rw[k]) : "–"), (rn[k] ? rl[k] : "–")
   }' "$csv" | sort >"$out/speed-vs-error.md.body"
 {
   echo "# Speed against error"
@@ -147,6 +167,8 @@ awk -F, 'NR > 1 {
   echo "Error: \`scenec diff\` of source and output, the largest relative difference over every quantity"
   echo "(lengths per scene size, angles in radians) except film size and material class, which are counted apart"
   echo "with the items found on one side only. Rows per direction; every run is in speed-vs-error.csv."
+  echo "Rendered: the cases the render comparison (tests/render/run.sh --all) rendered on both sides; ratio: error over"
+  echo "the joint noise floor (a case passes at 1.5 or less and luminance within ±3 %); see docs/render-results.md."
   echo
   head -2 "$out/speed-vs-error.md.body" | tail -0
   grep '^| direction' "$out/speed-vs-error.md.body"
@@ -175,7 +197,7 @@ awk -F, 'NR > 1 {
   echo
   echo "| direction | converted (nearest) | converted (exact-only) | material classes differing | largest material-parameter error |"
   echo "|---|---|---|---|---|"
-  awk -F, 'NR > 1 { k = $2 " → " $3; c[k]++; x[k] += $NF; mm[k] += $8; if ($10 + 0 > mp[k]) mp[k] = $10 + 0 }
+  awk -F, 'NR > 1 { k = $2 " → " $3; c[k]++; x[k] += $12; mm[k] += $8; if ($10 + 0 > mp[k]) mp[k] = $10 + 0 }
     END { for (k in c) printf "| %s | %d | %d | %d | %.2g |\n", k, c[k], x[k], mm[k], mp[k] }' "$csv" | sort
 } >"$out/speed-vs-error.md"
 rm -f "$out/speed-vs-error.md.body"

@@ -6,11 +6,16 @@
 #   bash tests/render/run.sh --all [options]            every entry scene of ../shared/corpus
 #                                                       and corpus/, to every other format
 #   bash tests/render/run.sh FORMAT SCENE [TARGETS]     one scene (TARGETS: a,b,c or all)
+#   bash tests/render/run.sh --parse [FORMAT SCENE] [options]  every entry scene's conversion to every
+#                                                       other format read by the target's renderer
+#                                                       (one 1-spp render at 8 pixels; also for
+#                                                       scenes whose own renderer cannot render them)
 # Options: --out DIR (default build/render), --res N (longer side, default 64), --spp N
 # (default 64), --timeout S (per render, default 300), --keep (keep every case's images,
 # not only the failures'), --report FILE.md (the results as a document, tests/render/report.sh),
 # --strict (every case must pass, or be approximated where its case line says approx=TARGETS:
-# what the test suite runs).
+# what the test suite runs), --resume (keep OUT/results.tsv and skip the scenes it already
+# holds: a long sweep continued after an interruption).
 #
 # Per scene: a small copy is made (resolution and sample count only: tests/render/render_tool
 # prep), rendered twice in its own renderer with independent noise, converted by scenec, and
@@ -24,28 +29,31 @@ refs=${SCENEC_REFS:-$top/../shared/refs}
 shared=$(cd "$top/.." && pwd)/shared
 scenec=${SCENEC:-$top/build/scenec}
 tool=${RENDER_TOOL:-$top/build/tests/render_tool}
-out=$top/build/render res=64 spp=64 limit=300 keep=0 strict=0 report="" mode="" cases=""
+out=$top/build/render res=64 spp=64 limit=300 keep=0 strict=0 resume=0 single=0 report="" mode="" cases=""
 formats="pbrt-v3 pbrt-v4 mitsuba-0.6 mitsuba-3 lux"
 args=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --cases) mode=cases cases=$2; shift ;;
     --all) mode=all ;;
+    --parse) mode=parse single=1 res=8 spp=1 ;;
     --out) out=$2; shift ;;
     --res) res=$2; shift ;;
     --spp) spp=$2; shift ;;
     --timeout) limit=$2; shift ;;
     --keep) keep=1 ;;
     --strict) strict=1 ;;
+    --resume) resume=1 ;;
     --report) report=$2; shift ;;
-    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,25p' "$0"; exit 0 ;;
     -*) echo "render: unknown option $1" >&2; exit 2 ;;
     *) args+=("$1") ;;
   esac
   shift
 done
 [ -z "$mode" ] && [ ${#args[@]} -ge 2 ] && mode=one
-[ -z "$mode" ] && { sed -n '2,20p' "$0" >&2; exit 2; }
+[ "$mode" = parse ] && [ ${#args[@]} -ge 2 ] && mode=parse-one
+[ -z "$mode" ] && { sed -n '2,25p' "$0" >&2; exit 2; }
 if [ ! -x "$refs/bin/pbrt" ]; then
   echo "render: SKIPPED: no reference renderers at $refs"
   exit 0
@@ -54,23 +62,25 @@ for f in "$scenec" "$tool"; do [ -x "$f" ] || { echo "render: $f not built" >&2;
 mkdir -p "$out"
 out=$(cd "$out" && pwd)
 results=$out/results.tsv
-printf 'source\tscene\ttarget\tstatus\tratio\tlum\tlum_noise\twarnings\tseconds\tnote\n' >"$results"
+if [ $resume -eq 0 ] || [ ! -s "$results" ]; then
+  printf 'source\tscene\ttarget\tstatus\tratio\tlum\tlum_noise\twarnings\tseconds\tnote\n' >"$results"
+fi
 
 # --- renderers -----------------------------------------------------------------------------
 ext_of() { case "$1" in pbrt-*) echo pbrt ;; mitsuba-*) echo xml ;; lux) echo lxs ;; esac; }
 
 # render FORMAT SCENE IMAGE SEED VARIANT LOG: one render; 0 when the image was written.
 render() {
-  local f=$1 scene=$2 image=$3 seed=$4 variant=$5 log=$6 dir
+  local f=$1 scene=$2 image=$3 seed=$4 variant=$5 log=$6 dir rc
   dir=$(dirname "$scene")
   rm -f "$image"
   case "$f" in
-    pbrt-v4) (cd "$dir" && timeout -k 10 "$limit" "$refs/bin/pbrt" --quiet --nthreads 2 --seed "$seed" --outfile "$image" "$scene") >"$log" 2>&1 ;;
+    pbrt-v4) (cd "$dir" && timeout -k 10 "$limit" "$refs/bin/pbrt" --quiet --nthreads 2 --seed "$seed" --outfile "$image" "$scene") >"$log" 2>&1; rc=$? ;;
     pbrt-v3)
       # pbrt-v3 renders on after an error (a mesh or image it cannot read): not the scene.
-      (cd "$dir" && timeout -k 10 "$limit" "$refs/bin/pbrt-v3" --quiet --nthreads 2 --outfile "$image" "$scene") >"$log" 2>&1
+      (cd "$dir" && timeout -k 10 "$limit" "$refs/bin/pbrt-v3" --quiet --nthreads 2 --outfile "$image" "$scene") >"$log" 2>&1; rc=$?
       if grep -q ": Error: " "$log"; then rm -f "$image"; fi ;;
-    mitsuba-*) (cd "$dir" && timeout -k 10 "$limit" "$refs/bin/mitsuba" -m "scalar_$variant" -t 2 -o "$image" "$scene") >"$log" 2>&1 ;;
+    mitsuba-*) (cd "$dir" && timeout -k 10 "$limit" "$refs/bin/mitsuba" -m "scalar_$variant" -t 2 -o "$image" "$scene") >"$log" 2>&1; rc=$? ;;
     lux)
       # The prepared file names the image (render_tool prep --output); luxconsole exits 0
       # even when it refuses a scene, so the log is read too.
@@ -79,9 +89,12 @@ render() {
       # an ERROR line of every run, and harmless.
       # (It may abort on its way out, "malloc_consolidate(): invalid chunk size", once the
       # image is written: the image counts.)
-      { (cd "$dir" && timeout -k 10 "$limit" "$refs/bin/luxconsole" -t 2 "$scene") >"$log" 2>&1; } 2>/dev/null
+      { (cd "$dir" && timeout -k 10 "$limit" "$refs/bin/luxconsole" -t 2 "$scene") >"$log" 2>&1; } 2>/dev/null; rc=$?
       if grep -E "SEVERE|ERROR" "$log" | grep -vq "Duplicate registration"; then rm -f "$image"; fi ;;
   esac
+  # timeout's own codes: the renderer was stopped (LuxRender stops itself at the prepared
+  # halttime, which is the same limit).
+  if [ "$rc" -eq 124 ] || [ "$rc" -eq 137 ]; then echo "render: timed out after $limit s" >>"$log"; fi
   [ -s "$image" ]
 }
 
@@ -103,8 +116,9 @@ render_pair() {
   base=$(basename "$scene" ".$(ext_of "$f")")
   case "$f" in
     pbrt-v4)
-      render "$f" "$scene" "$prefix-1.exr" 1 - "$prefix-1.log" && render "$f" "$scene" "$prefix-2.exr" 2 - "$prefix-2.log" ;;
+      render "$f" "$scene" "$prefix-1.exr" 1 - "$prefix-1.log" && { [ $single -eq 1 ] || render "$f" "$scene" "$prefix-2.exr" 2 - "$prefix-2.log"; } ;;
     pbrt-v3)
+      [ $single -eq 1 ] && { render "$f" "$scene" "$prefix-1.exr" 0 - "$prefix-1.log"; return; }
       prep "$f" "$scene" "$dir/$base.rt-m.pbrt" --mirror "$@" || return 1
       render "$f" "$scene" "$prefix-1.exr" 0 - "$prefix-1.log" && render "$f" "$dir/$base.rt-m.pbrt" "$prefix-2.exr" 0 - "$prefix-2.log" ;;
     mitsuba-*)
@@ -121,11 +135,11 @@ render_pair() {
         while read -r pname; do adapt+=(--drop "$ptype/$pname"); done < <(sed -n 's/^  - [a-z]* "\([^"]*\)".*/\1/p' "$prefix-1.log")
         tries=$((tries + 1))
       done
-      render "$f" "$dir/$base.rt-2.xml" "$prefix-2.exr" 2 "$variant" "$prefix-2.log" ;;
+      [ $single -eq 1 ] || render "$f" "$dir/$base.rt-2.xml" "$prefix-2.exr" 2 "$variant" "$prefix-2.log" ;;
     lux)
       prep lux "$scene" "$dir/$base.rt-1.lxs" --output "${prefix}-1" --halt-seconds "$limit" "$@" &&
         prep lux "$scene" "$dir/$base.rt-2.lxs" --output "${prefix}-2" --halt-seconds "$limit" "$@" || return 1
-      render lux "$dir/$base.rt-1.lxs" "$prefix-1.exr" 0 - "$prefix-1.log" && render lux "$dir/$base.rt-2.lxs" "$prefix-2.exr" 0 - "$prefix-2.log" ;;
+      render lux "$dir/$base.rt-1.lxs" "$prefix-1.exr" 0 - "$prefix-1.log" && { [ $single -eq 1 ] || render lux "$dir/$base.rt-2.lxs" "$prefix-2.exr" 0 - "$prefix-2.log"; } ;;
   esac
 }
 
@@ -164,6 +178,9 @@ run_scene() {
   local f=$1 scene=$2 targets=$3 opts=$4 label expect=""
   label=${scene#"$shared"/}
   label=${label#"$top"/}
+  if [ $resume -eq 1 ] && awk -F'\t' -v s="$label" '$2 == s { found = 1 } END { exit !found }' "$results"; then
+    return
+  fi
   rres=$res
   local rspp=$spp
   for o in $opts; do
@@ -254,7 +271,7 @@ image_warnings() {
 
 # first_error LOG...: the first line of the logs that says what went wrong.
 first_error() {
-  grep -hiE "error|severe|fatal|exception|unknown|not found|couldn't|cannot" "$@" 2>/dev/null | grep -v "Duplicate registration" | sed 's/\x1b\[[0-9;]*m//g' | head -1 | cut -c1-200
+  grep -hiE "error|severe|fatal|exception|unknown|not found|couldn't|cannot|timed out" "$@" 2>/dev/null | grep -v "Duplicate registration" | sed 's/\x1b\[[0-9;]*m//g' | head -1 | cut -c1-200
 }
 
 # run_case SOURCE LABEL TARGET EXPECT SPP: one case. A case whose mean luminance moves by
@@ -327,6 +344,76 @@ run_case() {
   record "$f" "$label" "$t" "$status" "$ratio" "$lum" "$noise" "$wcount" $((SECONDS - start)) "$note"
 }
 
+# --- the real clients' reading: --parse --------------------------------------------------------
+# A file the target renderer refuses is a failure even where the scene cannot be rendered
+# here (its meshes or images were not collected): each conversion is read by the target's
+# renderer in a 1-spp render of 8 pixels. Statuses: parses; refused (the target renderer
+# stopped with an error that is not a missing file, or the source renders and the
+# target does not); missing-files (neither side renders, the target, or scenec where it
+# must read a mesh, for want of a file the source lacks too: not counted); undecided (timed
+# out); convert-error.
+missing_file_re="not found|missing textures|can't fopen|unable to read from|couldn't open|could not open|cannot open|unable to open|failed to open|no such file|does not exist|error hashing file|error reading ply|can't open|file .* not exist"
+
+parse_scene() {
+  local f=$1 scene=$2 targets label id ts t start=$SECONDS c src_err="" sp tfile err
+  label=${scene#"$shared"/}
+  label=${label#"$top"/}
+  if [ $resume -eq 1 ] && awk -F'\t' -v s="$label" '$2 == s { found = 1 } END { exit !found }' "$results"; then
+    return
+  fi
+  targets=$(echo $formats | tr ' ' '\n' | grep -vx "$f" | paste -sd' ' -)
+  rres=$res
+  id=$(echo "$label" | tr '/ ' '__')
+  d=$out/cases/$id
+  rm -rf "$d"
+  mkdir -p "$d"
+  caselog=$d/case.log
+  ts=$(tree_path "$scene")
+  tdir=$(dirname "$ts")
+  ext=$(ext_of "$f")
+  base=$(basename "$ts")
+  base=${base%.*}
+  orig=$ts
+  sp=$d/source
+  if ! c=$(source_copy "$spp"); then
+    src_err="its copy could not be prepared: $(tail -1 "$caselog")"
+  elif ! render_pair "$f" "$c" "$sp" rgb; then
+    src_err=$(first_error "$sp"-*.log "$caselog")
+    src_err=${src_err:-no image}
+  fi
+  for t in $targets; do
+    start=$SECONDS
+    if ! tfile=$(convert "$spp" "$t"); then
+      err="scenec exit $(cat "$d/$t-$spp.exit"): $(grep -m1 error: "$d/$t-$spp.diag" | cut -c1-160)"
+      # scenec reads the meshes it must convert (an OBJ into PLY for pbrt): a file the
+      # source lacks too stops it, as it stops the source's renderer.
+      if [ -n "$src_err" ] && grep -m1 error: "$d/$t-$spp.diag" | grep -qiE "$missing_file_re"; then
+        record "$f" "$label" "$t" missing-files - - - - $((SECONDS - start)) "$err; source: $src_err"
+      else
+        record "$f" "$label" "$t" convert-error - - - - $((SECONDS - start)) "$err"
+        counted_fail=1
+      fi
+      continue
+    fi
+    local tp=$d/target-$t
+    if render_pair "$t" "$tfile" "$tp" rgb; then
+      record "$f" "$label" "$t" parses - - - - $((SECONDS - start)) "${src_err:+the source does not render: $src_err}"
+      continue
+    fi
+    err=$(first_error "$tp"-*.log)
+    err=${err:-no image}
+    if echo "$err" | grep -q "timed out"; then
+      record "$f" "$label" "$t" undecided - - - - $((SECONDS - start)) "$err"
+    elif [ -n "$src_err" ] && grep -qiE "$missing_file_re" "$tp"-*.log; then
+      record "$f" "$label" "$t" missing-files - - - - $((SECONDS - start)) "target: $err; source: $src_err"
+    else
+      record "$f" "$label" "$t" refused - - - - $((SECONDS - start)) "target renderer: $err${src_err:+; the source does not render either: $src_err}"
+      counted_fail=1
+    fi
+  done
+  rm -f "$d"/*.exr
+}
+
 # --- which scenes ------------------------------------------------------------------------------
 # An entry scene: a pbrt file with WorldBegin, a LuxRender .lxs, a Mitsuba file whose <scene>
 # holds a <sensor> (fragments for <include> have none). Its format is what scenec detects.
@@ -348,6 +435,7 @@ entry_scenes() {
 
 case "$mode" in
   one) run_scene "${args[0]}" "$(realpath "${args[1]}")" "${args[2]:-all}" "" ;;
+  parse-one) parse_scene "${args[0]}" "$(realpath "${args[1]}")" ;;
   cases)
     while read -r f p t rest; do
       case "$f" in ''|\#*) continue ;; esac
@@ -356,13 +444,17 @@ case "$mode" in
       if [ ! -e "$p" ]; then echo "render: SKIPPED $p: not found"; continue; fi
       run_scene "$f" "$p" "$t" "$rest"
     done <"$cases" ;;
-  all)
+  all|parse)
     while read -r p; do
       f=$(detect "$p")
-      case " $formats " in *" $f "*) ;; *) printf '%s\t%s\t-\tunrenderable\t-\t-\t-\t-\t0\t%s\n' "${f:-?}" "${p#"$shared"/}" "scenec cannot read it as a scene of a known format" >>"$results"; continue ;; esac
-      run_scene "$f" "$p" all ""
+      case " $formats " in *" $f "*) ;; *)
+        [ $resume -eq 1 ] && grep -qF "	${p#"$shared"/}	" "$results" && continue
+        printf '%s\t%s\t-\tunrenderable\t-\t-\t-\t-\t0\t%s\n' "${f:-?}" "${p#"$shared"/}" "scenec cannot read it as a scene of a known format" >>"$results"; continue ;; esac
+      if [ "$mode" = parse ]; then parse_scene "$f" "$p"; else run_scene "$f" "$p" all ""; fi
     done < <(entry_scenes) ;;
 esac
-[ -n "$report" ] && bash "$(dirname "$0")/report.sh" "$results" "${report_command:-bash tests/render/run.sh --all --report docs/render-results.md}" >"$report"
+default_command="bash tests/render/run.sh --all --report docs/render-results.md"
+[ "$mode" = parse ] && default_command="bash tests/render/run.sh --parse --report docs/render-parse.md"
+[ -n "$report" ] && bash "$(dirname "$0")/report.sh" "$results" "${report_command:-$default_command}" >"$report"
 awk -F'\t' 'NR > 1 { n[$4]++ } END { s = ""; for (k in n) s = s " " k " " n[k]; print "render: cases:" s }' "$results"
 exit $counted_fail
