@@ -128,6 +128,7 @@ add_library(scenec_passes STATIC
   passes/plan_assets.cpp
   passes/mark_environment_maps.cpp
   passes/inline_ply_meshes.cpp
+  passes/inline_spectrum_files.cpp
   passes/pbrt_to_mitsuba.cpp
   passes/plan_mitsuba_meshes.cpp
   passes/plan_ply_meshes.cpp

@@ -17,6 +17,7 @@
 #include "passes/check_mitsuba_params.hpp"
 #include "passes/lux_to_pbrt.hpp"
 #include "passes/inline_ply_meshes.hpp"
+#include "passes/inline_spectrum_files.hpp"
 #include "passes/mark_environment_maps.hpp"
 #include "passes/plan_assets.hpp"
 #include "passes/pbrt_to_lux.hpp"
@@ -72,6 +73,19 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
         m.N = std::move(mesh.N);
         m.uv = std::move(mesh.uv);
         m.indices = std::move(mesh.indices);
+        return true;
+      });
+    });
+  }
+  // pbrt's spectrum files as the values they hold, for every target (only pbrt reads the
+  // files, and only beside the scene).
+  if (o.to && per_window && (source == Dialect::PbrtV3 || source == Dialect::PbrtV4)) {
+    pm.add("inline-spectrum-files", [dir = folder_of(input), reads](PassContext& c) {
+      inline_spectrum_files(c, dir, [reads](const std::string& path, std::string& text, std::string& err) {
+        if (!reads.allows(path)) return (err = reads.refusal(path, path), false);
+        LoadResult r = load_file(path, uint64_t(64) << 20);
+        if (!r.buffer) return (err = r.error, false);
+        text = std::string(r.buffer->text());
         return true;
       });
     });

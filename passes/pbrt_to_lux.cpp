@@ -70,6 +70,66 @@ class Converter {
     return p;
   }
 
+  // LuxRender has no spectrum parameter type (it refuses "spectrum Kd"); its colour
+  // parameters take textures, and its irregulardata texture is a sampled spectrum: each
+  // sampled spectrum of `p` becomes one, printed before `before`. Exact: LuxRender renders
+  // spectrally, as pbrt-v4 does; pbrt-v3 reduces the spectrum to RGB first. Named spectra
+  // (pbrt-v4's) and files left unread have no LuxRender form. `colour_only`: the plugin's
+  // parameters take no texture; the spectrum becomes its colour. `illuminant`: a light's
+  // spectrum, which LuxRender reads in watts and renders in lumens, unnormalized: its
+  // luminance is 683 lm/W times the integral of the spectrum against CIE y-bar, where an RGB
+  // illuminant's (and pbrt's) is that integral over y-bar's own (106.856895). Rendered here,
+  // an irregulardata light of constant 1 came out 72,918 times as bright as colour (1, 1, 1)
+  // (683 x 106.856895 = 72,983): the values are divided by that. Reflectances are ratios and
+  // render alike either way.
+  void spectra_to_textures(Plugin& p, EntityRef before, bool colour_only = false, bool illuminant = false) {
+    constexpr float kLuxIlluminantScale = 683.0f * 106.856895f;
+    std::vector<std::string> dropped;
+    for (Param& q : p.params.items()) {
+      if (q.type != ParamType::Spectrum) continue;
+      if (q.floats.size() < 2 || q.floats.size() % 2 != 0 || !q.strings.empty()) {
+        d_.warning(Group::Unsupported, q.loc, q.name,
+                   fmt::format("spectrum \"{}\" ({}) has no LuxRender form: dropped", q.name,
+                               q.strings.empty() ? std::string("no values") : "\"" + q.strings[0] + "\""));
+        dropped.push_back(q.name);
+        continue;
+      }
+      if (colour_only) {
+        // LuxRender's infinite light reads a colour, not a texture (lights/infinite.cpp).
+        const auto c = sampled_spectrum_rgb(q.floats);
+        d_.warning(Group::Approximated, q.loc, q.name,
+                   fmt::format("a sampled spectrum -> its sRGB colour at the same luminance ({:.4g}, {:.4g}, {:.4g}): "
+                               "LuxRender's infinite light takes a colour only",
+                               c[0], c[1], c[2]));
+        q = ParamList::make_typed(ParamType::Rgb, q.name, {float(c[0]), float(c[1]), float(c[2])}, q.loc);
+        continue;
+      }
+      Texture t;
+      t.type = "irregulardata";
+      t.cls = Texture::Class::Spectrum;
+      t.loc = q.loc;
+      t.name = unique_texture_name(fmt::format("{}-{}-spectrum", before.index, q.name));
+      std::vector<float> wl, v;
+      for (size_t i = 0; i + 1 < q.floats.size(); i += 2) {
+        wl.push_back(q.floats[i]);
+        v.push_back(illuminant ? q.floats[i + 1] / kLuxIlluminantScale : q.floats[i + 1]);
+      }
+      t.params.add(ParamList::make_float("wavelengths", std::move(wl), q.loc));
+      t.params.add(ParamList::make_float("data", std::move(v), q.loc));
+      q = ParamList::make_texture(q.name, t.name, q.loc);
+      made_.push_back({std::move(t), before});
+    }
+    for (const std::string& n : dropped) p.params.erase(n);
+  }
+  std::string unique_texture_name(const std::string& base) {
+    std::string n = base;
+    for (int i = 2; std::any_of(s_.textures.begin(), s_.textures.end(), [&](const Texture& t) { return t.name == n; }) ||
+                    std::any_of(made_.begin(), made_.end(), [&](const Made& m) { return m.texture.name == n; });
+         ++i)
+      n = fmt::format("{}-{}", base, i);
+    return n;
+  }
+
   Param tinted(Param p, const Scale& s) {
     p = lux_colour(std::move(p));
     if (s.coloured && p.type == ParamType::Rgb && p.floats.size() == 3)
@@ -190,6 +250,7 @@ void Converter::options() {
 }
 
 void Converter::texture(Texture& t) {
+  spectra_to_textures(t, {EntityRef::Kind::Texture, current_});
   In in{t.params};
   in.consume({"mapping", "uscale", "vscale", "udelta", "vdelta", "v1", "v2"});
   if (t.type == "imagemap") {
@@ -269,6 +330,7 @@ double alpha(double r, bool remap) {
 
 void Converter::material(Material& m) {
   SubjectScope about(Subject::Material);  // --materials=exact
+  spectra_to_textures(m, {EntityRef::Kind::Material, current_});
   In in{m.params};
   ParamList out;
   std::string t = m.type;
@@ -464,6 +526,7 @@ void Converter::medium(Medium& m) {
 }
 
 void Converter::light(Light& l) {
+  spectra_to_textures(l, {EntityRef::Kind::Light, uint32_t(&l - s_.lights.data())}, l.type == "infinite", true);
   In in{l.params};
   ParamList out;
   std::string t = l.type;
@@ -509,6 +572,13 @@ void Converter::light(Light& l) {
 }
 
 void Converter::area_light(AreaLight& a) {
+  {
+    // Its textures go before the first shape that emits with it.
+    const uint32_t ai = uint32_t(&a - s_.area_lights.data());
+    uint32_t first = 0;
+    while (first < s_.shapes.size() && s_.shapes[first].area_light != ai) ++first;
+    spectra_to_textures(a, {EntityRef::Kind::Shape, first}, false, true);
+  }
   In in{a.params};
   ParamList out;
   const Scale sc = scale_of(in.get({"scale"}));
@@ -571,8 +641,9 @@ void Converter::run() {
   s_.drop_untyped_shapes();
   for (Made& m : made_) {
     // Made for a definition carried from an earlier window (streaming): printed there.
-    m.texture.carried = m.before.kind == EntityRef::Kind::Texture ? s_.textures[m.before.index].carried
-                                                                  : s_.materials[m.before.index].carried;
+    m.texture.carried = m.before.kind == EntityRef::Kind::Texture    ? s_.textures[m.before.index].carried
+                        : m.before.kind == EntityRef::Kind::Material ? s_.materials[m.before.index].carried
+                                                                     : false;
     s_.textures.push_back(std::move(m.texture));
     const uint32_t ti = uint32_t(s_.textures.size() - 1);
     if (s_.textures[ti].carried) continue;

@@ -113,6 +113,17 @@ class Converter {
     }
   }
 
+  // A light's spectrum: pbrt-v4 renders a sampled one divided by its luminance (lights.cpp,
+  // `scale /= SpectrumToPhotometric(L)`; an RGB one is divided by its illuminant's, which
+  // leaves it as written), Mitsuba as written: the luminance leaves the values.
+  std::optional<Param> light_spectrum(const Param* q, std::string name, float scale) {
+    if (q && q->type == ParamType::Spectrum && q->floats.size() >= 2 && q->strings.empty()) {
+      const double y = sampled_spectrum_luminance(q->floats);
+      if (y > 0) scale = float(scale / y);
+    }
+    return spectrum(q, std::move(name), scale);
+  }
+
   void film();
   void camera();
   void fold_camera_scale(Camera& c, double fov);
@@ -823,7 +834,7 @@ void Converter::area_light(AreaLight& a) {
   In in{a.params};
   ParamList out;
   const float scale = float(in.num("scale").value_or(1));
-  if (auto l = spectrum(in.get("L"), "radiance", scale)) out.add(*l);
+  if (auto l = light_spectrum(in.get("L"), "radiance", scale)) out.add(*l);
   else out.add(rgb("radiance", scale, scale, scale, a.loc));
   if (in.flag("twosided", false))
     d_.warning(Group::Unsupported, a.loc, "twosided", "a two-sided area light emits on one side in Mitsuba (its normal's)");
@@ -850,12 +861,12 @@ void Converter::light(Light& l) {
   auto world = [&](const Vec3& p) { return Vec3((m * p.homogeneous()).head<3>()); };
   std::string t = l.type;
   if (t == "point") {
-    if (auto i = spectrum(in.get("I"), "intensity", scale)) out.add(*i);
+    if (auto i = light_spectrum(in.get("I"), "intensity", scale)) out.add(*i);
     Vec3 p = world(point("from", Vec3::Zero()));
     out.add(ParamList::make_typed(ParamType::Point3, "position", {float(p.x()), float(p.y()), float(p.z())}, l.loc));
     l.light_to_world = AnimatedTransform();
   } else if (t == "spot") {
-    if (auto i = spectrum(in.get("I"), "intensity", scale)) out.add(*i);
+    if (auto i = light_spectrum(in.get("I"), "intensity", scale)) out.add(*i);
     const double cone = in.num("coneangle").value_or(30), delta = in.num("conedeltaangle").value_or(5);
     out.add(ParamList::make_float("cutoff_angle", {float(cone)}, l.loc));
     out.add(ParamList::make_float("beam_width", {float(cone - delta)}, l.loc));
@@ -868,13 +879,13 @@ void Converter::light(Light& l) {
     l.light_to_world = AnimatedTransform(w, w);
     d_.warning(Group::Approximated, l.loc, "spot", "spot falloff: pbrt is smooth in cosine, Mitsuba linear in angle");
   } else if (t == "distant") {
-    if (auto e = spectrum(in.get("L"), "irradiance", scale)) out.add(*e);
+    if (auto e = light_spectrum(in.get("L"), "irradiance", scale)) out.add(*e);
     Vec3 d = world(point("to", Vec3::Zero())) - world(point("from", Vec3(0, 0, 1)));
     out.add(ParamList::make_typed(ParamType::Vector3, "direction", {float(d.x()), float(d.y()), float(d.z())}, l.loc));
     l.light_to_world = AnimatedTransform();
     t = "directional";
   } else if (t == "infinite" && !in.get("filename")) {
-    if (auto r = spectrum(in.get("L"), "radiance", scale)) out.add(*r);
+    if (auto r = light_spectrum(in.get("L"), "radiance", scale)) out.add(*r);
     l.light_to_world = AnimatedTransform();
     t = "constant";
   } else if (t == "infinite") {

@@ -32,19 +32,53 @@ double luminance(F&& spectrum) {
 
 double cie_y_bar(double nm) { return 0.821 * lobe(nm, 568.8, 46.9, 40.5) + 0.286 * lobe(nm, 530.9, 16.3, 31.1); }
 
-std::array<double, 3> blackbody_rgb(double kelvin) {
-  if (!(kelvin > 0)) return {0, 0, 0};
-  double X = 0, Y = 0, Z = 0;
+namespace {
+
+// CIE XYZ of a spectrum (the analytic fits above), normalized as luminance() is: Y is the
+// luminance, relative to a spectrum of constant 1.
+template <class F>
+std::array<double, 3> spectrum_xyz(F&& spectrum) {
+  double X = 0, Y = 0, Z = 0, den = 0;
   for (int nm = 360; nm <= 830; ++nm) {
-    const double b = planck(nm, kelvin);
+    const double b = spectrum(double(nm)), y = cie_y_bar(nm);
     X += b * (1.056 * lobe(nm, 599.8, 37.9, 31.0) + 0.362 * lobe(nm, 442.0, 16.0, 26.7) - 0.065 * lobe(nm, 501.1, 20.4, 26.2));
-    Y += b * cie_y_bar(nm);
+    Y += b * y;
     Z += b * (1.217 * lobe(nm, 437.0, 11.8, 36.0) + 0.681 * lobe(nm, 459.0, 26.0, 13.8));
+    den += y;
   }
-  if (!(Y > 0)) return {0, 0, 0};
-  X /= Y, Z /= Y, Y = 1;
+  return {X / den, Y / den, Z / den};
+}
+
+std::array<double, 3> xyz_to_linear_srgb(const std::array<double, 3>& c) {
+  const double X = c[0], Y = c[1], Z = c[2];
   return {3.2404542 * X - 1.5371385 * Y - 0.4985314 * Z, -0.9692660 * X + 1.8760108 * Y + 0.0415560 * Z,
           0.0556434 * X - 0.2040259 * Y + 1.0572252 * Z};
+}
+
+// A sampled spectrum's value at `nm`: linear between samples, the end values beyond them
+// (as pbrt-v3's AverageSpectrumSamples and pbrt-v4's PiecewiseLinearSpectrum).
+double sampled_value(const std::vector<float>& pairs, double nm) {
+  if (nm <= pairs[0]) return double(pairs[1]);
+  for (size_t i = 2; i + 1 < pairs.size(); i += 2)
+    if (nm <= pairs[i]) {
+      double t = (nm - pairs[i - 2]) / (pairs[i] - pairs[i - 2]);
+      return (1 - t) * pairs[i - 1] + t * pairs[i + 1];
+    }
+  return double(pairs[pairs.size() - 1]);
+}
+
+}  // namespace
+
+std::array<double, 3> blackbody_rgb(double kelvin) {
+  if (!(kelvin > 0)) return {0, 0, 0};
+  auto xyz = spectrum_xyz([&](double nm) { return planck(nm, kelvin); });
+  if (!(xyz[1] > 0)) return {0, 0, 0};
+  return xyz_to_linear_srgb({xyz[0] / xyz[1], 1, xyz[2] / xyz[1]});
+}
+
+std::array<double, 3> sampled_spectrum_rgb(const std::vector<float>& pairs) {
+  if (pairs.size() < 2) return {0, 0, 0};
+  return xyz_to_linear_srgb(spectrum_xyz([&](double nm) { return sampled_value(pairs, nm); }));
 }
 
 double normalized_blackbody_luminance(double kelvin) {
@@ -56,15 +90,7 @@ double normalized_blackbody_luminance(double kelvin) {
 
 double sampled_spectrum_luminance(const std::vector<float>& pairs) {
   if (pairs.size() < 2) return 0;
-  return luminance([&](double nm) {
-    if (nm <= pairs[0]) return double(pairs[1]);
-    for (size_t i = 2; i + 1 < pairs.size(); i += 2)
-      if (nm <= pairs[i]) {
-        double t = (nm - pairs[i - 2]) / (pairs[i] - pairs[i - 2]);
-        return (1 - t) * pairs[i - 1] + t * pairs[i + 1];
-      }
-    return double(pairs[pairs.size() - 1]);
-  });
+  return luminance([&](double nm) { return sampled_value(pairs, nm); });
 }
 
 std::optional<double> pbrt_v4_power_factor(const Plugin& l) {

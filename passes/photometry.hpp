@@ -39,5 +39,8 @@ double normalized_blackbody_luminance(double kelvin);
 // Luminance of a sampled spectrum given as wavelength/value pairs (linear in between,
 // constant beyond the ends, as pbrt's piecewise-linear spectra).
 double sampled_spectrum_luminance(const std::vector<float>& pairs);
+// The linear sRGB colour of a sampled spectrum (wavelength/value pairs) at its own luminance:
+// what pbrt-v3 renders of it (it reduces every spectrum to RGB through CIE XYZ).
+std::array<double, 3> sampled_spectrum_rgb(const std::vector<float>& pairs);
 
 }  // namespace scenec

@@ -199,6 +199,8 @@ run_scene() {
   base=$(basename "$ts")
   base=${base%.*}
   orig=$ts
+  # The copies and conversions of an earlier run beside it (the mirrored tree persists).
+  rm -rf "$tdir/$base".rt[0-9-]*
   local t
   for t in ${targets//,/ }; do
     local want=pass
@@ -374,6 +376,7 @@ parse_scene() {
   base=$(basename "$ts")
   base=${base%.*}
   orig=$ts
+  rm -rf "$tdir/$base".rt[0-9-]*
   sp=$d/source
   if ! c=$(source_copy "$spp"); then
     src_err="its copy could not be prepared: $(tail -1 "$caselog")"

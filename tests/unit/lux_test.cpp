@@ -499,3 +499,50 @@ TEST_CASE("LuxRender's distant light: irradiance L gain / (2 pi (1 - cos theta))
   CHECK(l->scene.lights[1].params.find("scale")->floats[0] == doctest::Approx(1 / cone2).epsilon(1e-4));
   CHECK(l->diagnostics().find("a distant light of 2 degrees") != std::string::npos);
 }
+
+TEST_CASE("pbrt -> LuxRender: sampled spectra become irregulardata textures (lights' divided by 683 x 106.857), the infinite light's its colour") {
+  auto p = pbrt_as_lux(
+      "WorldBegin\n"
+      "LightSource \"point\" \"spectrum I\" [400 1  700 2]\n"
+      "LightSource \"infinite\" \"spectrum L\" [300 0.5  800 0.5]\n"
+      "Material \"matte\" \"spectrum Kd\" [400 0.2  500 0.4  700 0.6]\n"
+      "Shape \"sphere\"\n"
+      "AttributeBegin\nAreaLightSource \"diffuse\" \"spectrum L\" [400 3  700 3]\nShape \"disk\"\nAttributeEnd\n"
+      "Material \"matte\" \"spectrum Kd\" \"metal-Cu-eta\"\nShape \"sphere\"\nWorldEnd\n");
+  const Scene& s = p->scene;
+  auto texture_of = [&](const Plugin& e, const char* name) -> const Texture* {
+    const Param* q = e.params.find(name);
+    REQUIRE(q);
+    REQUIRE(q->type == ParamType::Texture);
+    const uint32_t t = s.find_texture(q->strings[0]);
+    REQUIRE(t != kNone);
+    return &s.textures[t];
+  };
+  const float k = 683.0f * 106.856895f;
+  const Texture* point = texture_of(s.lights[0], "L");
+  CHECK(point->type == "irregulardata");
+  CHECK(point->params.find("wavelengths")->floats == std::vector<float>{400, 700});
+  CHECK(point->params.find("data")->floats[1] == doctest::Approx(2 / k));
+  // LuxRender's infinite light reads a colour only: the spectrum's, at its luminance (flat 0.5).
+  const Param* inf = s.lights[1].params.find("L");
+  REQUIRE(inf);
+  CHECK(inf->type == ParamType::Rgb);
+  CHECK(0.2126 * inf->floats[0] + 0.7152 * inf->floats[1] + 0.0722 * inf->floats[2] == doctest::Approx(0.5).epsilon(0.01));
+  // A reflectance is a ratio: its values stay.
+  const Texture* kd = texture_of(s.materials[0], "Kd");
+  CHECK(kd->params.find("data")->floats == std::vector<float>{0.2f, 0.4f, 0.6f});
+  CHECK(texture_of(s.area_lights[0], "L")->params.find("data")->floats[0] == doctest::Approx(3 / k));
+  // Every texture is declared before what reads it.
+  for (const EntityRef& e : s.order)
+    if (e.kind == EntityRef::Kind::Light) {
+      auto pos = [&](EntityRef::Kind kind, uint32_t i) {
+        return std::find_if(s.order.begin(), s.order.end(), [&](const EntityRef& r) { return r.kind == kind && r.index == i; });
+      };
+      CHECK(pos(EntityRef::Kind::Texture, s.find_texture(point->name)) < pos(EntityRef::Kind::Light, 0));
+      break;
+    }
+  // A named spectrum has no LuxRender form: dropped, and said.
+  const Param* named = s.materials[1].params.find("Kd");
+  CHECK((!named || named->type != ParamType::Spectrum));
+  CHECK(p->diagnostics().find("spectrum \"Kd\" (\"metal-Cu-eta\") has no LuxRender form") != std::string::npos);
+}

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "passes/check_pbrt_params.hpp"
+#include "passes/inline_spectrum_files.hpp"
 #include "passes/legalize_pbrt.hpp"
 #include "passes/pbrt_downgrade.hpp"
 #include "passes/pbrt_pipeline.hpp"
@@ -237,4 +238,42 @@ TEST_CASE("pbrt-v3 -> v4: a gray spectrum windy or wrinkled texture is a float o
   CHECK(position(f) < position(w));
   CHECK(position(w) < s.order.size());
   CHECK(p->diagnostics().find("pbrt-v4 has no spectrum texture") == std::string::npos);
+}
+
+TEST_CASE("spectrum files: pbrt's numbers, comments skipped, pairs required; a sampled spectrum's sRGB colour keeps its luminance") {
+  std::vector<float> v;
+  std::string err;
+  REQUIRE(parse_spectrum_file("# header\n400 0.5 # blue\n500\t0.75\r\n600,1e0\n", v, err));
+  CHECK(v == std::vector<float>{400, 0.5f, 500, 0.75f, 600, 1});
+  CHECK_FALSE(parse_spectrum_file("400 0.5 500\n", v, err));
+  CHECK(err.find("3 numbers") != std::string::npos);
+  CHECK_FALSE(parse_spectrum_file("400 x\n", v, err));
+  CHECK(err.find("\"x\" is not a number") != std::string::npos);
+  CHECK_FALSE(parse_spectrum_file("# nothing\n", v, err));
+  for (const std::vector<float>& s : {std::vector<float>{400, 1, 700, 1}, std::vector<float>{400, 0.1f, 550, 2, 700, 0.3f}}) {
+    const auto c = sampled_spectrum_rgb(s);
+    CHECK(0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2] == doctest::Approx(sampled_spectrum_luminance(s)).epsilon(2e-3));
+  }
+  const auto red = sampled_spectrum_rgb({400, 0, 600, 0, 650, 1, 700, 1});
+  CHECK(red[0] > 5 * red[2]);
+}
+
+TEST_CASE("spectrum files are inlined for conversions; an unreadable one is reported and kept") {
+  auto p = test::parse_pbrt("WorldBegin\nLightSource \"point\" \"spectrum I\" \"lamp.spd\"\n"
+                            "LightSource \"point\" \"spectrum I\" \"missing.spd\"\n"
+                            "Material \"conductor\" \"spectrum eta\" \"metal-Cu-eta\"\nShape \"sphere\"\n",
+                            "s.pbrt", Dialect::PbrtV4);
+  REQUIRE(p->ok);
+  PassContext ctx{p->scene, p->diags};
+  inline_spectrum_files(ctx, "/scenes", [](const std::string& path, std::string& text, std::string& err) {
+    if (path != "/scenes/lamp.spd") return (err = "cannot open", false);
+    text = "400 1\n700 2\n";
+    return true;
+  });
+  const Scene& s = p->scene;
+  CHECK(s.lights[0].params.find("I")->floats == std::vector<float>{400, 1, 700, 2});
+  CHECK(s.lights[0].params.find("I")->strings.empty());
+  CHECK(s.lights[1].params.find("I")->strings == std::vector<std::string>{"missing.spd"});
+  CHECK(s.materials[0].params.find("eta")->strings == std::vector<std::string>{"metal-Cu-eta"});  // a named spectrum, not a file
+  CHECK(p->diagnostics().find("spectrum file \"missing.spd\" cannot be read (cannot open)") != std::string::npos);
 }

@@ -259,3 +259,23 @@ TEST_CASE("Mitsuba -> pbrt: a sphere light under a mirroring to_world gets a pro
     CHECK(s.shapes[0].reverse_orientation == (std::string(version) == "3.0.0"));
   }
 }
+
+TEST_CASE("pbrt-v4 -> Mitsuba: a light's sampled spectrum is divided by its luminance, as pbrt-v4 renders it; a reflectance's is not") {
+  auto t = to_mitsuba("WorldBegin\nLightSource \"point\" \"spectrum I\" [400 2  700 2] \"float scale\" 3\n"
+                      "Material \"diffuse\" \"spectrum reflectance\" [400 0.5  700 0.25]\nShape \"sphere\"\n");
+  const Scene& s = t->pbrt->scene;
+  REQUIRE(!s.lights.empty());
+  const Param* i = s.lights[0].params.find("intensity");
+  REQUIRE(i);
+  // A flat 2 has luminance 2: pbrt-v4 renders it as 1, times the scale.
+  CHECK(i->floats[1] == doctest::Approx(3).epsilon(1e-3));
+  CHECK(i->floats[3] == doctest::Approx(3).epsilon(1e-3));
+  bool found = false;
+  for (const Material& m : s.materials)
+    if (const Param* r = m.params.find("reflectance"); r && r->floats.size() == 4) {
+      CHECK(r->floats[1] == 0.5f);
+      CHECK(r->floats[3] == 0.25f);
+      found = true;
+    }
+  CHECK(found);
+}
