@@ -131,6 +131,27 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
     const Dialect t = mitsuba_target(o);
     if (per_window) {
       add_pbrt_conversion_passes(pm, source, Dialect::PbrtV4, /*legalize=*/false);
+      // Mitsuba 3 reads PLY triangles only: a file with polygons becomes a mesh of triangles,
+      // written by plan-ply-meshes below.
+      if (writing)
+        pm.add("triangulate-ply-for-mitsuba", [dir = folder_of(input), reads](PassContext& c) {
+          inline_ply_meshes(
+              c, dir,
+              [reads](const std::string& path, MeshAsset& m, std::string& err) {
+                if (!reads.allows(path)) return (err = reads.refusal(path, path), false);
+                PlyMesh mesh;
+                if (!read_ply(path, mesh, err)) return false;
+                m.P = std::move(mesh.P);
+                m.N = std::move(mesh.N);
+                m.uv = std::move(mesh.uv);
+                m.indices = std::move(mesh.indices);
+                return true;
+              },
+              [reads](const std::string& path, bool& wanted, std::string& err) {
+                if (!reads.allows(path)) return (err = reads.refusal(path, path), false);
+                return ply_has_polygons(path, wanted, err);
+              });
+        });
       pm.add("prepare-meshes-for-mitsuba", prepare_meshes_for_mitsuba);
       PlyPlanOptions po;
       po.folder = (o.output.empty() ? std::string("scene") : out_path.stem().string()) + "-meshes";

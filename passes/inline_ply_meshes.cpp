@@ -4,7 +4,7 @@
 
 namespace scenec {
 
-void inline_ply_meshes(PassContext& ctx, const std::filesystem::path& input_dir, const ReadMesh& read) {
+void inline_ply_meshes(PassContext& ctx, const std::filesystem::path& input_dir, const ReadMesh& read, const WantMesh& want) {
   auto inline_one = [&](Shape& sh) {
     if (sh.type != "plymesh") return;
     const Param* f = sh.params.find("filename");
@@ -13,6 +13,14 @@ void inline_ply_meshes(PassContext& ctx, const std::filesystem::path& input_dir,
     if (path.is_relative()) path = input_dir / path;
     MeshAsset m;
     std::string err;
+    if (want) {
+      bool wanted = false;
+      // A file that cannot be read is reported by the asset plan, which copies it.
+      if (!want(path.string(), wanted, err) || !wanted) return;
+      ctx.diags.note(Group::Assumption, f->loc, f->strings[0],
+                     fmt::format("\"{}\" has faces of more than 3 vertices, which Mitsuba 3 cannot read: written again as triangles",
+                                 f->strings[0]));
+    }
     if (!read(path.string(), m, err)) {
       ctx.diags.warning(Group::Io, f->loc, f->strings[0],
                         fmt::format("\"{}\" cannot be read ({}): kept as a PLY reference", f->strings[0], err));

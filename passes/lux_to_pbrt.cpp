@@ -1,4 +1,5 @@
 #include "passes/lux_to_pbrt.hpp"
+#include "passes/v3_mix_amount.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -95,6 +96,7 @@ class Converter {
   const Glass2Indices* glass2_ = nullptr;
   Glass2Indices own_glass2_;
   uint32_t current_ = 0;  // the material being converted
+  std::vector<uint32_t> mix_amounts_;  // mix materials, whose float amount pbrt-v3 reads as a spectrum
   int halt_spp_ = 0;      // the film's haltspp: LuxRender's sample count (0: none given)
   void report_glass2_conflicts();
   void camera();
@@ -583,6 +585,7 @@ void Converter::material(Material& m) {
       a->type = ParamType::Rgb;
       a->floats = {a->floats[0], a->floats[0], a->floats[0]};
     }
+    mix_amounts_.push_back(current_);
   } else if (t == "null") {
     t = "none";  // pbrt-v3's "no surface": only bounds media
   } else if (t == "metal2") {
@@ -871,6 +874,7 @@ void Converter::run() {
   for (Texture& t : s_.textures) texture(t);
   colour_checkers(s_);
   for (current_ = 0; current_ < s_.materials.size(); ++current_) material(s_.materials[current_]);
+  for (uint32_t m : mix_amounts_) spectrum_mix_amount(s_, m);
   for (Medium& m : s_.media) medium(m);
   forget_dropped_media(s_);
   for (Light& l : s_.lights) light(l);

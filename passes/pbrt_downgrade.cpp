@@ -1,4 +1,5 @@
 #include "passes/pbrt_downgrade.hpp"
+#include "passes/v3_mix_amount.hpp"
 
 #include <cmath>
 
@@ -313,6 +314,8 @@ void pbrt_downgrade(PassContext& ctx) {
   for (auto& m : s.materials)
     if (m.type.empty()) m.name.clear();
   for (auto& t : s.textures) downgrade_texture(t, d);
+  for (uint32_t i = 0; i < s.materials.size(); ++i)
+    if (s.materials[i].type == "mix") spectrum_mix_amount(s, i);
   for (auto& l : s.lights) downgrade_light(l, d);
   for (auto& a : s.area_lights) {
     downgrade_light(a, d);

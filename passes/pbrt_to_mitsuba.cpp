@@ -423,6 +423,7 @@ void Converter::integrator() {
 }
 
 void Converter::texture(Texture& t) {
+  if (t.type.empty()) return;  // dropped by an earlier pass
   forget_lookups(t);
   In in{t.params};
   ParamList out;

@@ -174,6 +174,26 @@ void upgrade_material(Material& m, Scene& s, DiagnosticEngine& d) {
       if (!e.constant("amount")) e.approximated(a->loc, "amount", "colored mix amount averaged: pbrt-v4 mixes by a float");
       a->type = ParamType::Float;
       a->floats = {mean};
+    } else if (a && a->type == ParamType::Texture && !a->strings.empty()) {
+      // pbrt-v4 mixes by a float texture. A spectrum mix of black and white by a float
+      // texture (how a float amount is written for pbrt-v3: v3_mix_amount.hpp) is that float
+      // texture; another spectrum texture has no float form.
+      const uint32_t ti = s.find_texture(a->strings[0]);
+      if (ti != kNone && s.textures[ti].cls != Texture::Class::Float) {
+        const Texture& w = s.textures[ti];
+        const Param *wa = w.params.find("amount"), *t1 = w.params.find("tex1"), *t2 = w.params.find("tex2");
+        auto is = [](const Param* q, float v) {
+          return q && q->type == ParamType::Rgb && q->floats == std::vector<float>{v, v, v};
+        };
+        const uint32_t fi = wa && wa->type == ParamType::Texture && !wa->strings.empty() ? s.find_texture(wa->strings[0]) : kNone;
+        if (w.type == "mix" && is(t1, 0) && is(t2, 1) && fi != kNone && s.textures[fi].cls == Texture::Class::Float) {
+          a->strings[0] = wa->strings[0];
+        } else {
+          e.unsupported(a->loc, "amount", fmt::format("spectrum texture \"{}\" as a mix amount: pbrt-v4 mixes by a float texture; "
+                                                       "dropped (0.5)", a->strings[0]));
+          e.params().erase("amount");
+        }
+      }
     }
     auto m1 = e.params().get_string("namedmaterial1"), m2 = e.params().get_string("namedmaterial2");
     if (m1 && m2) {

@@ -17,8 +17,10 @@ void for_each_plugin(Scene& s, const PluginVisitor& visit) {
   if (r.renderer) visit(PluginCategory::Renderer, *r.renderer, nullptr);
   if (r.accelerator) visit(PluginCategory::Accelerator, *r.accelerator, nullptr);
   for (auto& m : s.materials) visit(PluginCategory::Material, m, nullptr);
+  // A texture without a type was dropped by a pass (LuxRender's fresnel textures, folded
+  // into their metals): nothing to visit.
   for (auto& t : s.textures)
-    visit(t.cls == Texture::Class::Float ? PluginCategory::FloatTexture : PluginCategory::SpectrumTexture, t, nullptr);
+    if (!t.type.empty()) visit(t.cls == Texture::Class::Float ? PluginCategory::FloatTexture : PluginCategory::SpectrumTexture, t, nullptr);
   for (auto& m : s.media) visit(PluginCategory::Medium, m, nullptr);
   for (auto& l : s.lights) visit(PluginCategory::Light, l, nullptr);
   for (auto& a : s.area_lights) visit(PluginCategory::AreaLight, a, nullptr);

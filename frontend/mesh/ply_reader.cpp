@@ -3,6 +3,8 @@
 #include <bit>
 #include <charconv>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -163,6 +165,7 @@ bool read_ply_text(std::string_view bytes, PlyMesh& out, std::string& error) {
             if (!(v >= double(INT32_MIN) && v <= double(INT32_MAX))) { error = fmt::format("{} {}: list value {} is out of range", e.name, k, v); return false; }
             poly.push_back(int32_t(v));
           }
+          if (face && (p.name == "vertex_indices" || p.name == "vertex_index") && poly.size() > 3) out.polygons = true;
           if (face && (p.name == "vertex_indices" || p.name == "vertex_index"))
             for (size_t i = 2; i < poly.size(); ++i)  // fan polygons into triangles
               out.indices.insert(out.indices.end(), {poly[0], poly[i - 1], poly[i]});
@@ -187,6 +190,60 @@ bool read_ply_text(std::string_view bytes, PlyMesh& out, std::string& error) {
   size_t nv = out.P.size() / 3;
   for (int32_t i : out.indices)
     if (i < 0 || size_t(i) >= nv) { error = fmt::format("face index {} out of range (the mesh has {} vertices)", i, nv); return false; }
+  return true;
+}
+
+bool ply_has_polygons(const std::string& path, bool& polygons, std::string& error) {
+  std::error_code ec;
+  const uint64_t size = std::filesystem::file_size(path, ec);
+  if (ec) { error = ec.message(); return false; }
+  {
+    std::ifstream in(path, std::ios::binary);
+    std::string head(size_t(std::min<uint64_t>(size, 64 << 10)), '\0');
+    in.read(head.data(), std::streamsize(head.size()));
+    const size_t end = head.find("end_header");
+    const size_t body = end == std::string::npos ? end : head.find('\n', end);
+    bool binary = false, sizable = body != std::string::npos;
+    uint64_t expect = sizable ? body + 1 : 0;
+    std::istringstream hdr(head.substr(0, sizable ? end : 0));
+    std::string line, element;
+    uint64_t count = 0, stride = 0;
+    auto close_element = [&] { expect += count * stride; };
+    while (sizable && std::getline(hdr, line)) {
+      std::istringstream ls(line);
+      std::string w;
+      ls >> w;
+      if (w == "format") {
+        std::string f;
+        ls >> f;
+        binary = f != "ascii";
+      } else if (w == "element") {
+        close_element();
+        ls >> element >> count;
+        stride = 0;
+      } else if (w == "property") {
+        std::string t;
+        ls >> t;
+        if (t == "list") {
+          std::string ct, it, name;
+          ls >> ct >> it >> name;
+          auto c = scalar_from(ct), i = scalar_from(it);
+          // Triangles only: each face's list is a count and 3 indices.
+          if (!c || !i || element != "face") { sizable = false; break; }
+          stride += scalar_size(*c) + 3 * scalar_size(*i);
+        } else if (auto s = scalar_from(t)) {
+          stride += scalar_size(*s);
+        } else {
+          sizable = false;
+        }
+      }
+    }
+    close_element();
+    if (binary && sizable && expect == size) { polygons = false; return true; }
+  }
+  PlyMesh m;
+  if (!read_ply(path, m, error)) return false;
+  polygons = m.polygons;
   return true;
 }
 

@@ -11,10 +11,18 @@ namespace scenec {
 struct PlyMesh {
   std::vector<float> P, N, uv;
   std::vector<int32_t> indices;
+  bool polygons = false;  // a face had more than 3 vertices (fanned into triangles)
 };
 
 // Returns false and sets `error` on a malformed or unsupported file.
 bool read_ply(const std::string& path, PlyMesh& out, std::string& error);
 bool read_ply_text(std::string_view bytes, PlyMesh& out, std::string& error);
+
+// Whether a PLY file may hold faces of more than 3 vertices, which Mitsuba 3's PLY reader
+// refuses ("trailing tokens", "is this a triangle mesh?!"), without reading its body where
+// possible: a binary file whose size is exactly that of its header plus triangles is
+// triangles only. Otherwise (ascii, other face properties, another size) the body is read.
+// False, with `error`, when the file cannot be read.
+bool ply_has_polygons(const std::string& path, bool& polygons, std::string& error);
 
 }  // namespace scenec

@@ -546,3 +546,26 @@ TEST_CASE("pbrt -> LuxRender: sampled spectra become irregulardata textures (lig
   CHECK((!named || named->type != ParamType::Spectrum));
   CHECK(p->diagnostics().find("spectrum \"Kd\" (\"metal-Cu-eta\") has no LuxRender form") != std::string::npos);
 }
+
+TEST_CASE("LuxRender mix by a float texture: pbrt-v3 gets a spectrum mix of black and white by it, pbrt-v4 the float texture itself") {
+  const std::string text = "WorldBegin\nTexture \"f\" \"float\" \"checkerboard\"\n"
+                           "MakeNamedMaterial \"a\" \"string type\" [\"matte\"]\nMakeNamedMaterial \"b\" \"string type\" [\"mirror\"]\n"
+                           "MakeNamedMaterial \"m\" \"string type\" [\"mix\"] \"texture amount\" [\"f\"] "
+                           "\"string namedmaterial1\" [\"a\"] \"string namedmaterial2\" [\"b\"]\nWorldEnd\n";
+  auto l = lux(text);
+  REQUIRE(l->ok);
+  PassContext ctx{l->scene, l->diags};
+  lux_to_pbrt(ctx);
+  Scene& s = l->scene;
+  const uint32_t m = s.find_material("m"), w = s.find_texture("f-spectrum");
+  REQUIRE(m != kNone);
+  REQUIRE(w != kNone);
+  CHECK(s.textures[w].cls == Texture::Class::Spectrum);
+  CHECK(s.textures[w].type == "mix");
+  CHECK(s.textures[w].params.find("amount")->strings[0] == "f");
+  CHECK(s.materials[m].params.find("amount")->strings[0] == "f-spectrum");
+  const std::string v3 = write_pbrt_string(s, Dialect::PbrtV3);
+  CHECK(v3.find("Texture \"f-spectrum\" \"spectrum\" \"mix\"") < v3.find("MakeNamedMaterial \"m\""));
+  convert_pbrt(s, l->diags, Dialect::PbrtV4);
+  CHECK(s.materials[s.find_material("m")].params.find("amount")->strings[0] == "f");
+}

@@ -3,6 +3,7 @@
 
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 
 #include <zlib.h>
 
@@ -146,4 +147,39 @@ TEST_CASE(".serialized: one mesh and one of several, from the shared corpus") {
   CHECK_FALSE(read_serialized(root + "/mitsuba06-example-scenes/scenes/matpreview/matpreview.serialized", 3, none, err));
   CHECK(err == "shape_index 3 is out of range (the file holds 3 meshes)");
   CHECK_FALSE(read_serialized_bytes("not a mesh", 0, none, err));
+}
+
+TEST_CASE("ply_has_polygons: a binary file of triangles is told by its size, a quad by its faces, ascii by reading it") {
+  const fs::path dir = fs::temp_directory_path() / "scenec-ply-polygons";
+  fs::create_directories(dir);
+  auto write = [&](const std::string& name, const std::string& bytes) {
+    std::ofstream(dir / name, std::ios::binary) << bytes;
+    return (dir / name).string();
+  };
+  auto binary = [](int corners) {
+    std::string h = "ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+                    "element face " + std::to_string(corners == 3 ? 2 : 1) + "\nproperty list uchar uint vertex_indices\nend_header\n";
+    const float P[12] = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0};
+    h.append(reinterpret_cast<const char*>(P), sizeof P);
+    auto face = [&](std::vector<uint32_t> f) {
+      h.push_back(char(f.size()));
+      h.append(reinterpret_cast<const char*>(f.data()), f.size() * 4);
+    };
+    if (corners == 3) face({0, 1, 2}), face({0, 2, 3});
+    else face({0, 1, 2, 3});
+    return h;
+  };
+  bool polygons = true;
+  std::string err;
+  REQUIRE(ply_has_polygons(write("tri.ply", binary(3)), polygons, err));
+  CHECK_FALSE(polygons);
+  REQUIRE(ply_has_polygons(write("quad.ply", binary(4)), polygons, err));
+  CHECK(polygons);
+  REQUIRE(ply_has_polygons(write("a.ply", "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+                                          "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                                          "0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n"),
+                           polygons, err));
+  CHECK(polygons);
+  CHECK_FALSE(ply_has_polygons((dir / "none.ply").string(), polygons, err));
+  fs::remove_all(dir);
 }
