@@ -1,4 +1,5 @@
 #include "passes/pbrt_to_lux.hpp"
+#include "passes/gray_spectrum_textures.hpp"
 
 #include <algorithm>
 #include <array>
@@ -149,6 +150,7 @@ class Converter {
   };
   std::vector<Made> made_;
   uint32_t current_ = 0;  // the index of the texture or material being converted
+  float film_gain_ = 1;   // pbrt-v3's film scale, carried by the lights' gains
 };
 
 void Converter::options() {
@@ -200,8 +202,14 @@ void Converter::options() {
     out.add(ParamList::make_float("colorspace_green", {0.3f, 0.6f}, f.loc));
     out.add(ParamList::make_float("colorspace_blue", {0.15f, 0.06f}, f.loc));
     out.add(ParamList::make_float("colorspace_white", {0.3127f, 0.329f}, f.loc));
-    if (auto sc = in.num({"scale"}); sc && *sc != 1)
-      d_.warning(Group::Unsupported, f.loc, "scale", "the film's scale has no LuxRender form (its tonemapping is its own): dropped");
+    // pbrt-v3's film scale multiplies the image; LuxRender's film has no such factor (its
+    // tonemapping is not applied to the linear output). The image is linear in the lights:
+    // every light's gain carries it, which renders the same image.
+    if (auto sc = in.num({"scale"}); sc && *sc != 1) {
+      film_gain_ = float(*sc);
+      d_.note(Group::Approximated, f.loc, "scale",
+              fmt::format("the film's scale {:g} has no LuxRender form: every light's gain is multiplied by it instead", *sc));
+    }
     in.consume({"scale", "maxsampleluminance", "diagonal"});
     report_unused(f, d_, "film");
     f.type = "fleximage";
@@ -231,6 +239,19 @@ void Converter::options() {
     } else if (t == "directlighting") {
       out.add(ParamList::make_int("maxdepth", {depth}, p.loc));
       in.consume({"strategy"});
+    } else if (t == "whitted") {
+      // Direct light and specular bounces only, as LuxRender's directlighting (a path tracer
+      // would add the diffuse interreflections whitted leaves out).
+      d_.warning(Group::Approximated, p.loc, t,
+                 "whitted -> directlighting: both add the direct light and follow specular bounces; their light sampling "
+                 "differs");
+      out.add(ParamList::make_int("maxdepth", {depth}, p.loc));
+      t = "directlighting";
+    } else if (t == "ambientocclusion") {
+      d_.warning(Group::Unsupported, p.loc, t, "LuxRender has no ambient occlusion integrator: path renders the lit scene instead");
+      in.consume_all();
+      out.add(ParamList::make_int("maxdepth", {depth}, p.loc));
+      t = "path";
     } else {
       d_.warning(Group::Approximated, p.loc, t, fmt::format("integrator \"{}\" -> path: the same image, other noise", t));
       in.consume_all();
@@ -565,7 +586,8 @@ void Converter::light(Light& l) {
     return;
   }
   in.consume({"scale"});
-  if (sc.gain * distant_gain != 1) out.add(ParamList::make_float("gain", {sc.gain * distant_gain}, l.loc));
+  if (sc.gain * distant_gain * film_gain_ != 1)
+    out.add(ParamList::make_float("gain", {sc.gain * distant_gain * film_gain_}, l.loc));
   report_unused(l, d_, "light");
   l.type = t;
   l.params = std::move(out);
@@ -583,7 +605,7 @@ void Converter::area_light(AreaLight& a) {
   ParamList out;
   const Scale sc = scale_of(in.get({"scale"}));
   out.add(tinted(renamed(in.get({"L"}), "L").value_or(ParamList::make_typed(ParamType::Rgb, "L", {1, 1, 1}, a.loc)), sc));
-  if (sc.gain != 1) out.add(ParamList::make_float("gain", {sc.gain}, a.loc));
+  if (sc.gain * film_gain_ != 1) out.add(ParamList::make_float("gain", {sc.gain * film_gain_}, a.loc));
   // Without it LuxRender renormalizes every area light to 100 W x 17 lm/W (DESIGN.md §3).
   out.add(ParamList::make_float("power", {0}, a.loc));
   if (in.flag({"twosided"}).value_or(false))
@@ -599,6 +621,8 @@ void Converter::shape(Shape& sh) {
   if (sh.type == "trianglemesh") {
     // LuxRender reads triindices (indices is its old name) and uv.
     if (Param* i = sh.params.find("indices")) i->name = "triindices";
+    // pbrt-v3 reads "st" where there is no "uv" (trianglemesh.cpp); LuxRender only "uv".
+    if (Param* st = sh.params.find("st"); st && !sh.params.find("uv")) st->name = "uv";
     // LuxRender reads uv as a plain float array.
     if (Param* uv = sh.params.find("uv"); uv && uv->type == ParamType::Point2) uv->type = ParamType::Float;
     in.consume({"triindices", "P", "N", "uv", "S", "alpha", "shadowalpha"});
@@ -629,6 +653,7 @@ void Converter::shape(Shape& sh) {
 
 void Converter::run() {
   options();
+  split_gray_spectrum_textures(s_, GrayAs::Mix);
   for (current_ = 0; current_ < s_.textures.size(); ++current_) texture(s_.textures[current_]);
   for (current_ = 0; current_ < s_.materials.size(); ++current_) material(s_.materials[current_]);
   for (Medium& m : s_.media) medium(m);
@@ -638,6 +663,23 @@ void Converter::run() {
   for (Shape& sh : s_.shapes) shape(sh);
   for (ObjectDef& od : s_.objects)
     for (Shape& sh : od.shapes) shape(sh);
+  // pbrt's default material is a matte of 0.5; LuxRender's matte defaults to 0.9
+  // (materials/matte.cpp): shapes without a material get pbrt's, written out.
+  uint32_t pbrt_default = kNone;
+  auto default_material = [&](Shape& sh) {
+    if (sh.material != kNone) return;
+    if (pbrt_default == kNone) {
+      Material m;
+      m.type = "matte";
+      m.params.add(ParamList::make_typed(ParamType::Rgb, "Kd", {0.5f, 0.5f, 0.5f}));
+      s_.materials.push_back(std::move(m));
+      pbrt_default = uint32_t(s_.materials.size() - 1);
+    }
+    sh.material = pbrt_default;
+  };
+  for (Shape& sh : s_.shapes) default_material(sh);
+  for (ObjectDef& od : s_.objects)
+    for (Shape& sh : od.shapes) default_material(sh);
   s_.drop_untyped_shapes();
   for (Made& m : made_) {
     // Made for a definition carried from an earlier window (streaming): printed there.

@@ -138,6 +138,7 @@ class Converter {
   void medium(Medium& m);
 
   Scene& s_;
+  double exposure_ = 1;  // pbrt-v4's image scale (film()), carried by the emitters
   // Definitions by name: looked up per shape and material. The pass appends (wrappers,
   // masks) and names only unnamed materials ("material_N"), which no lookup asks for.
   NameIndex<Material> materials_{s_.materials};
@@ -185,12 +186,17 @@ void Converter::film() {
   in.consume({"filename"});
   // pbrt-v4 scales the image by iso / 100 and the exposure time (photometry.hpp); Mitsuba's
   // films have no such factor.
+  // films have no such factor. The image is linear in the lights: every emitter is scaled
+  // by it instead, which renders the same image.
   const double exposure = in.num("iso").value_or(100) / 100 * camera_exposure_time(s_.render);
   in.consume({"iso"});
-  if (std::abs(exposure - 1) > 1e-6)
-    d_.warning(Group::Unsupported, f.loc, "iso",
-               fmt::format("pbrt-v4 scales this image by {:g} (iso / 100 x exposure time); Mitsuba's film has no such "
-                           "factor: the Mitsuba image is {:g} times as bright", exposure, 1 / exposure));
+  if (std::abs(exposure - 1) > 1e-6) {
+    exposure_ = exposure;
+    d_.note(Group::Approximated, f.loc, "iso",
+            fmt::format("pbrt-v4 scales this image by {:g} (iso / 100 x exposure time); Mitsuba's film has no such "
+                        "factor: every emitter is scaled by it instead",
+                        exposure));
+  }
   if (f.type != "rgb" && f.type != "gbuffer")
     d_.warning(Group::Approximated, f.loc, f.type, fmt::format("film \"{}\" -> hdrfilm (RGB)", f.type));
   report_unused(f, d_, "film");
@@ -395,7 +401,9 @@ void Converter::sampler() {
 }
 
 void Converter::integrator() {
-  if (!s_.render.integrator) return;
+  // pbrt renders with volpath (maxdepth 5) when a scene names no integrator; Mitsuba's
+  // command line refuses such a scene ("No integrator specified"): pbrt's default, written.
+  if (!s_.render.integrator) s_.render.integrator = Plugin{"volpath", {}, {}};
   Plugin& p = *s_.render.integrator;
   forget_lookups(p);
   In in{p.params};
@@ -424,6 +432,9 @@ void Converter::integrator() {
 
 void Converter::texture(Texture& t) {
   if (t.type.empty()) return;  // dropped by an earlier pass
+  // pbrt keeps the transform at a texture's definition for its 3D patterns; Mitsuba's
+  // textures are 2D and refuse a to_world ("unreferenced property").
+  t.object_to_world = AnimatedTransform();
   forget_lookups(t);
   In in{t.params};
   ParamList out;
@@ -592,6 +603,12 @@ void Converter::material(uint32_t index) {
       if (auto p = spectrum(e, "eta")) out.add(*p);
       if (auto p = spectrum(k, "k")) out.add(*p);
     }
+  } else if (t == "coateddiffuse" && std::abs(eta(1.5) - 1) < 1e-6 && !in.get("albedo")) {
+    // A coat of index 1 does not reflect or refract: the diffuse base is all there is
+    // (Mitsuba's plastics refuse equal indices).
+    t = "diffuse";
+    tex_or_value("reflectance", "reflectance", 0.5f, 0.5f, 0.5f);
+    in.consume({"roughness", "uroughness", "vroughness", "remaproughness", "thickness", "maxdepth", "nsamples", "g", "eta"});
   } else if (t == "coateddiffuse") {
     auto r = roughness();
     in.consume({"remaproughness"});
@@ -834,7 +851,7 @@ void Converter::area_light(AreaLight& a) {
   forget_lookups(a);
   In in{a.params};
   ParamList out;
-  const float scale = float(in.num("scale").value_or(1));
+  const float scale = float(in.num("scale").value_or(1) * exposure_);
   if (auto l = light_spectrum(in.get("L"), "radiance", scale)) out.add(*l);
   else out.add(rgb("radiance", scale, scale, scale, a.loc));
   if (in.flag("twosided", false))
@@ -852,7 +869,7 @@ void Converter::light(Light& l) {
   const std::optional<double> power = pbrt_v4_power_factor(l);  // before the lookups are counted
   In in{l.params};
   ParamList out;
-  const float scale = float(in.num("scale").value_or(1) * power.value_or(1));
+  const float scale = float(in.num("scale").value_or(1) * power.value_or(1) * exposure_);
   if (power) in.consume({"power"});
   const Mat4 m = l.light_to_world.start;
   auto point = [&](std::string_view name, Vec3 def) {

@@ -1,4 +1,5 @@
 #include "passes/pbrt_upgrade.hpp"
+#include "passes/gray_spectrum_textures.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -440,33 +441,6 @@ void upgrade_options(Scene& s, DiagnosticEngine& d) {
 
 }  // namespace
 
-// pbrt-v3's spectrum windy and wrinkled textures are gray (the float pattern in every
-// channel; textures/windy.h, wrinkled.h); pbrt-v4 has them as float textures only: a float
-// texture of the pattern, and the spectrum one a scale of white by it (exact).
-void split_gray_spectrum_textures(Scene& s) {
-  const size_t n = s.textures.size();
-  for (size_t i = 0; i < n; ++i) {
-    if (s.textures[i].cls != Texture::Class::Spectrum || (s.textures[i].type != "windy" && s.textures[i].type != "wrinkled"))
-      continue;
-    Texture pattern = s.textures[i];
-    pattern.cls = Texture::Class::Float;
-    pattern.name = s.textures[i].name + "-pattern";
-    while (s.find_texture(pattern.name) != kNone) pattern.name += "-";
-    Texture& t = s.textures[i];
-    t.type = "scale";
-    t.params = ParamList();
-    t.params.add(ParamList::make_typed(ParamType::Rgb, "tex", {1, 1, 1}, t.loc));
-    t.params.add(ParamList::make_texture("scale", pattern.name, t.loc));
-    const uint32_t at = uint32_t(s.textures.size());
-    s.textures.push_back(std::move(pattern));
-    // Printed just before its user; a texture carried into a window from an earlier one
-    // (not in this window's order) was printed there, and so was its pattern.
-    auto it = std::find_if(s.order.begin(), s.order.end(),
-                           [&](const EntityRef& e) { return e.kind == EntityRef::Kind::Texture && e.index == i; });
-    if (it != s.order.end()) s.order.insert(it, EntityRef{EntityRef::Kind::Texture, at});
-  }
-}
-
 void pbrt_upgrade(PassContext& ctx) {
   Scene& s = ctx.scene;
   DiagnosticEngine& d = ctx.diags;
@@ -474,7 +448,7 @@ void pbrt_upgrade(PassContext& ctx) {
   upgrade_options(s, d);
   for (auto& m : s.materials) upgrade_material(m, s, d);
   for (auto& t : s.textures) upgrade_texture(t, d);
-  split_gray_spectrum_textures(s);
+  split_gray_spectrum_textures(s, GrayAs::Scale);
   for (auto& l : s.lights) upgrade_light(l, d);
   for (auto& a : s.area_lights) {
     PluginEdit e(a, d, kV4);

@@ -171,8 +171,11 @@ void AssetPlanner::run(PassContext& ctx) {
       std::string& decided = st_->decided[key];
       decided = written;
       // Still the same file, named from the output's folder (convert and copy modes).
+      // Beside the input, a name still means the same file unless the source renderer found
+      // it elsewhere (a Mitsuba <path> search folder, an included file's own folder).
       auto rebase = [&] {
-        if (o_.mode != AssetMode::Reference && !o_.to_stdout && !o_.lint && !same_folder && fs::path(written).is_relative())
+        const bool same_file = same_folder && (out_dir / written).lexically_normal() == from;
+        if (o_.mode != AssetMode::Reference && !o_.to_stdout && !o_.lint && !same_file && fs::path(written).is_relative())
           decided = q.strings[0] = from.lexically_relative(out_dir).generic_string();
       };
       if (!o_.reads.allows(from)) {

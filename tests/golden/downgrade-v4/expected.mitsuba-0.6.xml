@@ -1,6 +1,9 @@
 <?xml version="1.0" encoding="utf-8"?>
 <!-- mitsuba-0.6 scene, converted by scenec 0.1.0 from input.pbrt (pbrt-v4). -->
 <scene version="0.6.0">
+    <integrator type="volpath">
+        <integer name="maxDepth" value="6"/>
+    </integrator>
     <sensor type="perspective">
         <float name="fov" value="45"/>
         <string name="fovAxis" value="smaller"/>

@@ -1,6 +1,9 @@
 <?xml version="1.0" encoding="utf-8"?>
 <!-- mitsuba-3 scene, converted by scenec 0.1.0 from input.pbrt (pbrt-v4). -->
 <scene version="3.0.0">
+    <integrator type="volpath">
+        <integer name="max_depth" value="6"/>
+    </integrator>
     <sensor type="perspective">
         <float name="fov" value="45"/>
         <string name="fov_axis" value="smaller"/>

@@ -23,7 +23,7 @@
     </sensor>
     <emitter type="envmap">
         <string name="filename" value="../case/sky.exr"/>
-        <float name="scale" value="2"/>
+        <float name="scale" value="4"/>
         <transform name="to_world">
             <matrix value="0 0 -1 0 1 0 0 0 0 1 0 0 0 0 0 1"/>
         </transform>
@@ -82,7 +82,7 @@
         </transform>
         <ref id="material_4"/>
         <emitter type="area">
-            <rgb name="radiance" value="1.8455024, 1.7430062, 1.8326764"/>
+            <rgb name="radiance" value="3.6910048, 3.4860125, 3.6653528"/>
         </emitter>
     </shape>
 </scene>
