@@ -223,6 +223,7 @@ std::string print_ir(const Scene& s, const SourceManager* sm, const IrPrintOptio
   opt("filter", r.filter);
   opt("sampler", r.sampler);
   opt("integrator", r.integrator);
+  opt("inner_integrator", r.inner_integrator);
   opt("volume_integrator", r.volume_integrator);
   opt("renderer", r.renderer);
   opt("accelerator", r.accelerator);

@@ -137,6 +137,8 @@ struct RenderOptions {
   std::optional<Camera> camera;
   std::optional<Plugin> film, filter, sampler, integrator, accelerator;
   std::optional<Plugin> volume_integrator, renderer;  // LuxRender (its SurfaceIntegrator is `integrator`)
+  // Mitsuba: the integrator nested in `integrator` (moment, aov and stokes render another one).
+  std::optional<Plugin> inner_integrator;
   std::optional<std::string> color_space;
   SourceLoc color_space_loc;
   ParamList options;  // pbrt-v4 `Option` values

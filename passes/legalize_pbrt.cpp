@@ -8,6 +8,7 @@
 namespace scenec {
 void legalize_pbrt(PassContext& ctx) {
   const Dialect d = ctx.scene.dialect;
+  if (d == Dialect::PbrtV4) give_emitters_a_surface(ctx.scene, ctx.diags);
   for_each_plugin(ctx.scene, [&](PluginCategory cat, Plugin& p, const Material*) {
     if (cat == PluginCategory::Material && (p.type.empty() || p.type == "interface")) {
       if (!p.params.empty() && d == Dialect::PbrtV4) p.params = ParamList();
@@ -69,6 +70,31 @@ void split_shape_material_params(PassContext& ctx) {
   for (auto& sh : s.shapes) run(sh);
   for (auto& o : s.objects)
     for (auto& sh : o.shapes) run(sh);
+}
+
+void give_emitters_a_surface(Scene& s, DiagnosticEngine& d) {
+  uint32_t black = kNone;
+  auto fix = [&](Shape& sh) {
+    if (sh.area_light == kNone || sh.material == kNone || s.materials[sh.material].type != "interface") return;
+    if (black == kNone) {
+      // Named, and defined first: every writer prints it before the shapes that use it.
+      Material m;
+      m.type = "diffuse";
+      m.name = "emitter-surface";
+      while (s.find_material(m.name) != kNone) m.name += "-";
+      m.params.add(ParamList::make_typed(ParamType::Rgb, "reflectance", {0, 0, 0}));
+      s.materials.push_back(std::move(m));
+      black = uint32_t(s.materials.size() - 1);
+      s.order.insert(s.order.begin(), {EntityRef::Kind::Material, black});
+    }
+    d.warning(Group::Approximated, sh.loc, "interface-emitter",
+              "pbrt-v4 ignores an area light on an \"interface\" material: the emitter gets a black diffuse surface, which "
+              "also blocks the light behind it");
+    sh.material = black;
+  };
+  for (Shape& sh : s.shapes) fix(sh);
+  for (ObjectDef& o : s.objects)
+    for (Shape& sh : o.shapes) fix(sh);
 }
 
 }  // namespace scenec

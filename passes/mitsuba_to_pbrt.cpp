@@ -355,6 +355,7 @@ void Converter::sampler() {
 }
 
 void Converter::integrator() {
+  unwrap_inner_integrator(s_.render, d_, "pbrt");
   if (!s_.render.integrator) return;
   Plugin& it = *s_.render.integrator;
   In in{it.params};

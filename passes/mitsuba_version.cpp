@@ -428,6 +428,7 @@ class Downgrade {
   void run() {
     RenderOptions& r = s_.render;
     if (r.sampler) sampler(*r.sampler);
+    unwrap_inner_integrator(r, d_, "Mitsuba 0.6");
     if (r.integrator) integrator(*r.integrator);
     // Mitsuba 0.6 takes a reconstruction filter inside a film only: its default film, then.
     if (r.filter && !r.film) r.film = Plugin{"hdrfilm", {}, r.filter->loc};

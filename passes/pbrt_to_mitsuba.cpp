@@ -1,22 +1,19 @@
 #include "passes/pbrt_to_mitsuba.hpp"
 
-#include <map>
-#include <set>
-
-#include "passes/mitsuba_sigma_t.hpp"
-#include "passes/photometry.hpp"
-
-#include "passes/plugin_walk.hpp"
-#include "passes/tessellate.hpp"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <numbers>
+#include <set>
 
 #include <Eigen/QR>
 #include <fmt/format.h>
 
+#include "passes/mitsuba_sigma_t.hpp"
+#include "passes/photometry.hpp"
+#include "passes/plugin_walk.hpp"
+#include "passes/tessellate.hpp"
 #include "ir/matrix_param.hpp"
 #include "ir/name_index.hpp"
 #include "passes/plugin_edit.hpp"
@@ -136,6 +133,7 @@ class Converter {
   void light(Light& l);
   void area_light(AreaLight& a);
   void medium(Medium& m);
+  void unique_medium_ids();
 
   Scene& s_;
   double exposure_ = 1;  // pbrt-v4's image scale (film()), carried by the emitters
@@ -946,6 +944,8 @@ void Converter::medium(Medium& m) {
     m.type.clear();
     return;
   }
+  // A homogeneous medium is the same everywhere: Mitsuba's has no to_world (and refuses one).
+  m.medium_to_world = AnimatedTransform();
   auto coeff = [&](std::string_view name, float def) -> std::optional<std::array<float, 3>> {
     const Param* p = in.get(name);
     if (!p) return std::array<float, 3>{def, def, def};
@@ -1102,7 +1102,39 @@ void Converter::run() {
     order = std::move(with_masks);
   }
   s_.order = std::move(order);
+  unique_medium_ids();
   s_.dialect = Dialect::Mitsuba3;
+}
+
+// pbrt names materials, textures and media apart (a LuxRender volume and a material both
+// "glass2"); Mitsuba's ids are one namespace, and a shape's <ref name="interior"> to a BSDF's
+// id gives it a second BSDF ("Only a single BSDF child object can be specified per shape").
+// Media whose name another entity has are renamed, with every reference to them.
+void Converter::unique_medium_ids() {
+  std::set<std::string> taken;
+  for (const Material& m : s_.materials) taken.insert(m.name);
+  for (const Texture& t : s_.textures) taken.insert(t.name);
+  std::map<std::string, std::string> renamed;
+  for (Medium& m : s_.media) {
+    if (m.type.empty() || !taken.count(m.name)) {
+      taken.insert(m.name);
+      continue;
+    }
+    std::string n = m.name + "_medium";
+    for (int i = 2; taken.count(n); ++i) n = m.name + "_medium_" + std::to_string(i);
+    taken.insert(n);
+    renamed[m.name] = n;
+    m.name = n;
+  }
+  if (renamed.empty()) return;
+  auto fix = [&](std::string& ref) {
+    if (auto it = renamed.find(ref); it != renamed.end()) ref = it->second;
+  };
+  if (s_.render.camera) fix(s_.render.camera->medium);
+  for (Light& l : s_.lights) fix(l.medium);
+  for (Shape& sh : s_.shapes) fix(sh.inside_medium), fix(sh.outside_medium);
+  for (ObjectDef& o : s_.objects)
+    for (Shape& sh : o.shapes) fix(sh.inside_medium), fix(sh.outside_medium);
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "passes/plugin_walk.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 
 #include "ir/image.hpp"
@@ -13,6 +15,7 @@ void for_each_plugin(Scene& s, const PluginVisitor& visit) {
   if (r.filter) visit(PluginCategory::Filter, *r.filter, nullptr);
   if (r.sampler) visit(PluginCategory::Sampler, *r.sampler, nullptr);
   if (r.integrator) visit(PluginCategory::Integrator, *r.integrator, nullptr);
+  if (r.inner_integrator) visit(PluginCategory::Integrator, *r.inner_integrator, nullptr);
   if (r.volume_integrator) visit(PluginCategory::VolumeIntegrator, *r.volume_integrator, nullptr);
   if (r.renderer) visit(PluginCategory::Renderer, *r.renderer, nullptr);
   if (r.accelerator) visit(PluginCategory::Accelerator, *r.accelerator, nullptr);
@@ -97,6 +100,18 @@ void forget_dropped_media(Scene& s) {
   for (Light& l : s.lights) forget(l.medium);
   if (s.render.camera) forget(s.render.camera->medium);
   std::erase_if(s.order, [&](const EntityRef& e) { return e.kind == EntityRef::Kind::Medium && s.media[e.index].type.empty(); });
+}
+
+bool unwrap_inner_integrator(RenderOptions& r, DiagnosticEngine& d, std::string_view target) {
+  if (!r.integrator || !r.inner_integrator) return false;
+  const std::string outer = r.integrator->type;
+  if (outer != "moment" && outer != "aov" && outer != "stokes") return false;
+  d.note(Group::Approximated, r.integrator->loc, outer,
+         fmt::format("{} has no \"{}\" integrator: the \"{}\" it holds renders the same image (without its extra channels)",
+                     target, outer, r.inner_integrator->type));
+  r.integrator = std::move(r.inner_integrator);
+  r.inner_integrator.reset();
+  return true;
 }
 
 }  // namespace scenec

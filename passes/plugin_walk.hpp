@@ -4,6 +4,7 @@
 #pragma once
 #include <functional>
 
+#include "ir/diagnostics.hpp"
 #include "ir/scene.hpp"
 #include "passes/pbrt_schema.hpp"
 
@@ -25,6 +26,12 @@ void forget_dropped_media(Scene& s);
 // Mitsuba 0.6's <srgb> values (gamma-encoded, as its #rrggbb form) decoded to linear rgb,
 // in every plugin: what Mitsuba 3 and pbrt read.
 void decode_srgb_params(Scene& s);
+
+// Mitsuba's moment, aov and stokes integrators render the integrator nested in them and add
+// channels of their own: for a target without them, the nested integrator renders the same
+// image (its first channels). Replaces the integrator by it (with a note); false when there
+// is nothing to unwrap. `target` names the target for the note.
+bool unwrap_inner_integrator(RenderOptions& r, DiagnosticEngine& d, std::string_view target);
 
 // Whether a material, or one nested in it, reads a texture.
 bool material_uses_textures(const Scene& s, uint32_t material, int depth = 0);

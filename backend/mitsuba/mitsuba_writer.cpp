@@ -45,6 +45,10 @@ class Writer {
       if (e.kind == EntityRef::Kind::Medium) medium(s_.media[e.index]);
     if (r.integrator) {
       open("integrator", *r.integrator, {});
+      if (r.inner_integrator) {
+        open("integrator", *r.inner_integrator, {});
+        close("integrator");
+      }
       close("integrator");
     }
     if (r.camera) sensor(*r.camera);

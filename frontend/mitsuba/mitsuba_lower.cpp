@@ -259,6 +259,10 @@ class Lowerer {
         medium_ = nullptr;  // a phase function nests nothing we read
         plugin_body(c, *m->phase, child, nullptr, nullptr);
         medium_ = m;
+      } else if (c.tag == "integrator" && n.tag == "integrator" && !s_.render.inner_integrator) {
+        // moment, aov and stokes render the integrator they hold (one level of them).
+        s_.render.inner_integrator = Plugin{};
+        plugin_body(c, *s_.render.inner_integrator, child, nullptr, nullptr);
       } else if (c.tag == "sampler" || c.tag == "film" || c.tag == "rfilter") {
         auto& slot = c.tag == "sampler" ? s_.render.sampler : c.tag == "film" ? s_.render.film : s_.render.filter;
         slot = Plugin{};

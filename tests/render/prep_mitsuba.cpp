@@ -119,6 +119,25 @@ bool adapt_old(pugi::xml_node scene, const std::vector<std::string>& drop, std::
       n.set_name("lookat");
       ++counts["<lookAt> -> <lookat>"];
     }
+    if (tag == "animation") {
+      // Mitsuba 3 has no animated transforms: the first keyframe, where the shutter opens.
+      pugi::xml_node first = n.child("transform");
+      if (first) {
+        pugi::xml_node t = n.parent().insert_copy_before(first, n);
+        t.attribute("name") ? void(t.attribute("name") = name.c_str()) : void(t.append_attribute("name") = name.c_str());
+        t.remove_attribute("time");
+      }
+      doomed.push_back(n);
+      ++counts["<animation> -> its first keyframe (Mitsuba 3 has no animated transforms)"];
+      continue;
+    }
+    if (tag == "texture" && type == "vertexcolors") {
+      // Mitsuba 3 reads a mesh's vertex colours through mesh_attribute.
+      n.attribute("type") = "mesh_attribute";
+      n.append_child("string").append_attribute("name") = "name";
+      n.last_child().append_attribute("value") = "vertex_color";
+      ++counts["vertexcolors -> mesh_attribute vertex_color"];
+    }
     if (name == "strictNormals") {
       doomed.push_back(n);
       ++counts["strictNormals removed (Mitsuba 3 has none)"];

@@ -352,9 +352,14 @@ run_case() {
 # renderer in a 1-spp render of 8 pixels. Statuses: parses; refused (the target renderer
 # stopped with an error that is not a missing file, or the source renders and the
 # target does not); missing-files (neither side renders, the target, or scenec where it
-# must read a mesh, for want of a file the source lacks too: not counted); undecided (timed
-# out); convert-error.
-missing_file_re="not found|missing textures|can't fopen|unable to read from|couldn't open|could not open|cannot open|unable to open|failed to open|no such file|does not exist|error hashing file|error reading ply|can't open|file .* not exist"
+# must read a mesh, for want of a file the source lacks too: not counted); both-refused
+# (neither side renders, for what the scene holds: no integrator, no light; not counted);
+# undecided (timed out); convert-error. A scene the harness cannot make its small copy of is
+# unrenderable.
+# What the scene holds, not its conversion: neither renderer renders a scene without an
+# integrator (Mitsuba's command line) or without lights (LuxRender).
+scene_content_re="no integrator specified|no light sources defined|nothing to render"
+missing_file_re="not found|missing textures|error reading pfm|can't fopen|unable to read from|couldn't open|could not open|cannot open|unable to open|failed to open|no such file|does not exist|error hashing file|error reading ply|can't open|file .* not exist"
 
 parse_scene() {
   local f=$1 scene=$2 targets label id ts t start=$SECONDS c src_err="" sp tfile err
@@ -379,7 +384,12 @@ parse_scene() {
   rm -rf "$tdir/$base".rt[0-9-]*
   sp=$d/source
   if ! c=$(source_copy "$spp"); then
-    src_err="its copy could not be prepared: $(tail -1 "$caselog")"
+    # The harness cannot make its small copy (no sensor in the main file, a crop window):
+    # there is nothing to convert.
+    for t in $targets; do
+      record "$f" "$label" "$t" unrenderable - - - - 0 "the harness cannot prepare it: $(tail -1 "$caselog")"
+    done
+    return
   elif ! render_pair "$f" "$c" "$sp" rgb; then
     src_err=$(first_error "$sp"-*.log "$caselog")
     src_err=${src_err:-no image}
@@ -409,6 +419,8 @@ parse_scene() {
       record "$f" "$label" "$t" undecided - - - - $((SECONDS - start)) "$err"
     elif [ -n "$src_err" ] && grep -qiE "$missing_file_re" "$tp"-*.log; then
       record "$f" "$label" "$t" missing-files - - - - $((SECONDS - start)) "target: $err; source: $src_err"
+    elif [ -n "$src_err" ] && grep -qiE "$scene_content_re" "$tp"-*.log; then
+      record "$f" "$label" "$t" both-refused - - - - $((SECONDS - start)) "target: $err; source: $src_err"
     else
       record "$f" "$label" "$t" refused - - - - $((SECONDS - start)) "target renderer: $err${src_err:+; the source does not render either: $src_err}"
       counted_fail=1
