@@ -85,9 +85,10 @@ class Writer {
   }
   // Streaming: the header once (from the first window's render options), then each window.
   void header();
-  // LuxRender's camera volume, set at the end (end()) from the last render options seen.
+  // LuxRender's and pbrt-v3's camera medium, set at the end (end()) from the last render
+  // options seen.
   void set_camera_medium(const RenderOptions& r) {
-    if (lux()) camera_medium_ = r.camera ? r.camera->medium : std::string();
+    if (!v4()) camera_medium_ = r.camera ? r.camera->medium : std::string();
   }
   // The header printed elsewhere (its state is this writer's all the same).
   void header_into(OutputSink& o) {
@@ -249,7 +250,7 @@ class Writer {
   } st_;
   bool header_done_ = false;
   size_t windows_ = 0;  // world() calls so far
-  std::string camera_medium_;  // LuxRender: set as the exterior at WorldEnd
+  std::string camera_medium_;  // LuxRender and pbrt-v3: set as the exterior at WorldEnd
 };
 
 // Keeping includes (the plan is passes/plan_include_files): switch the output to the file
@@ -592,8 +593,8 @@ void Writer::header() {
   if (!lux()) media();
   if (r.camera) {
     set_transform(r.camera->camera_to_world.inverse());
-    if (lux()) camera_medium_ = r.camera->medium;
-    else if (!r.camera->medium.empty()) set_media("", r.camera->medium);
+    if (!v4()) camera_medium_ = r.camera->medium;
+    if (!lux() && !r.camera->medium.empty()) set_media("", r.camera->medium);
     plugin("Camera", *r.camera);
   }
   if (r.film) plugin("Film", *r.film);
@@ -669,7 +670,9 @@ void Writer::world() {
 
 void Writer::end() {
   route({});
-  if (lux() && !camera_medium_.empty()) set_media(st_.inside, camera_medium_);  // LuxRender's camera volume
+  // LuxRender and pbrt-v3 make the camera at WorldEnd, in the medium then current (pbrt-v3's
+  // MakeCamera calls CreateMediumInterface there): the camera's medium is set last.
+  if (!v4() && !camera_medium_.empty()) set_media(st_.inside, camera_medium_);
   if (!v4()) *b_ += "WorldEnd\n";
 }
 

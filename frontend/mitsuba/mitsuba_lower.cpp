@@ -325,9 +325,11 @@ class Lowerer {
       Mat4 flip = Mat4::Identity();
       flip(0, 0) = -1;  // Mitsuba's camera +x is the image left; the IR's is the right
       c.camera_to_world = AnimatedTransform(to_world.start * flip, to_world.end() * flip);
-      // <ref name="exterior" id="..."/>: the medium the camera sits in.
+      // A medium referenced from the sensor, under any name (Mitsuba 0.6's and 3's sensors
+      // take any medium child as the one they sit in; "exterior" is usual, none is common):
+      // the medium the camera sits in.
       for (auto it = c.params.items().begin(); it != c.params.items().end(); ++it)
-        if (it->name == "exterior" && it->spelled_type == "ref" && !it->strings.empty() && media_.find(it->strings[0]) != kNone) {
+        if (it->spelled_type == "ref" && !it->strings.empty() && media_.find(it->strings[0]) != kNone) {
           c.medium = it->strings[0];
           c.params.items().erase(it);
           break;
