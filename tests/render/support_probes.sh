@@ -136,7 +136,11 @@ while IFS=$'\t' read -r f k p ts all; do
     printf '%s\t%s\t%s\t%s\n' "$f" "$k" "$p" "${text#skip: }" >>"$out/not-rendered.tsv"
     continue
   fi
-  mkdir -p "$probes/$f"
+  if [ ! -d "$probes/$f" ]; then
+    # The files a probe reads, beside it (relative names resolve against its folder).
+    mkdir -p "$probes/$f"
+    cp -r "$probes/probe.ply" "$probes/probe.obj" "$probes/textures" "$probes/$f/"
+  fi
   scene=$probes/$f/$k-$p.$(ext_of "$f")
   lights=$(stage_lights "$f")
   [ "$slot" = lights ] && lights=$text text=""
