@@ -465,8 +465,25 @@ void Converter::shape(Shape& sh) {
     report_unused(sh, d_, "shape");
     return;
   }
+  if (sh.type == "loopsubdiv") {
+    // LuxRender subdivides nsubdivlevels times (nlevels its old name), 0 unless told; pbrt's
+    // "levels" defaults to 3, and pbrt moves even an unsubdivided mesh to the limit surface:
+    // 0 levels is the mesh as it is.
+    const int levels = int(in.num({"nsubdivlevels", "nlevels"}).value_or(0));
+    sh.params.erase("nsubdivlevels");
+    sh.params.erase("nlevels");
+    if (Param* t = sh.params.find("triindices"); t && !sh.params.find("indices")) t->name = "indices";
+    if (levels > 0) {
+      sh.params.add(ParamList::make_int("levels", {levels}, sh.loc));
+    } else {
+      sh.type = "trianglemesh";
+      if (Param* uv = sh.params.find("uv"); uv && uv->type == ParamType::Float) uv->type = ParamType::Point2;
+    }
+    in.consume_all();
+    return;
+  }
   if (sh.type == "sphere" || sh.type == "disk" || sh.type == "cylinder" || sh.type == "cone" || sh.type == "paraboloid" ||
-      sh.type == "hyperboloid" || sh.type == "loopsubdiv" || sh.type == "nurbs" || sh.type == "heightfield") {
+      sh.type == "hyperboloid" || sh.type == "nurbs" || sh.type == "heightfield") {
     in.consume_all();  // pbrt-v1's shapes, the same in pbrt-v3
     return;
   }

@@ -640,8 +640,15 @@ void Converter::shape(Shape& sh) {
     sh.params.erase("alpha");
     sh.params.erase("displacement");
     in.consume({"alpha", "displacement", "edgelength"});
+  } else if (sh.type == "loopsubdiv") {
+    // pbrt subdivides 3 times unless told (shapes/loopsubdiv.cpp "levels"); LuxRender's
+    // "nsubdivlevels" defaults to 0, no subdivision.
+    const int levels = int(in.num({"levels"}).value_or(3));
+    sh.params.erase("levels");
+    sh.params.add(ParamList::make_int("nsubdivlevels", {levels}, sh.loc));
+    in.consume_all();
   } else if (sh.type == "sphere" || sh.type == "disk" || sh.type == "cylinder" || sh.type == "cone" || sh.type == "paraboloid" ||
-             sh.type == "hyperboloid" || sh.type == "loopsubdiv" || sh.type == "nurbs" || sh.type == "heightfield") {
+             sh.type == "hyperboloid" || sh.type == "nurbs" || sh.type == "heightfield") {
     in.consume_all();
   } else {
     d_.warning(Group::Unsupported, sh.loc, sh.type, fmt::format("shape \"{}\" has no LuxRender equivalent: dropped", sh.type));

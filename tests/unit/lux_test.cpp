@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include <numbers>
+#include <tuple>
 
 #include "backend/mitsuba/mitsuba_writer.hpp"
 #include "backend/output_sink.hpp"
@@ -568,4 +569,22 @@ TEST_CASE("LuxRender mix by a float texture: pbrt-v3 gets a spectrum mix of blac
   CHECK(v3.find("Texture \"f-spectrum\" \"spectrum\" \"mix\"") < v3.find("MakeNamedMaterial \"m\""));
   convert_pbrt(s, l->diags, Dialect::PbrtV4);
   CHECK(s.materials[s.find_material("m")].params.find("amount")->strings[0] == "f");
+}
+
+TEST_CASE("loopsubdiv levels: pbrt's 3 by default, LuxRender's nsubdivlevels 0 by default (then the plain mesh)") {
+  auto p = pbrt_as_lux("WorldBegin\nShape \"loopsubdiv\" \"integer indices\" [0 1 2] \"point P\" [0 0 0 1 0 0 0 1 0]\nWorldEnd\n");
+  REQUIRE(p->scene.shapes.size() == 1);
+  CHECK(p->scene.shapes[0].params.get_int("nsubdivlevels") == 3);
+  CHECK_FALSE(p->scene.shapes[0].params.has("levels"));
+  for (auto [given, type, levels] : {std::tuple{"\"integer nlevels\" [2]", "loopsubdiv", 2}, std::tuple{"", "trianglemesh", 0}}) {
+    auto l = lux(std::string("WorldBegin\nShape \"loopsubdiv\" \"integer triindices\" [0 1 2] \"point P\" [0 0 0 1 0 0 0 1 0] ") + given +
+                 "\nWorldEnd\n");
+    REQUIRE(l->ok);
+    PassContext ctx{l->scene, l->diags};
+    lux_to_pbrt(ctx);
+    const Shape& sh = l->scene.shapes[0];
+    CHECK(sh.type == type);
+    CHECK(sh.params.has("indices"));
+    if (levels > 0) CHECK(sh.params.get_int("levels") == levels);
+  }
 }
