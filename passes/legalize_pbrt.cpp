@@ -1,5 +1,7 @@
 #include "passes/legalize_pbrt.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "passes/pbrt_schema.hpp"
@@ -8,7 +10,22 @@
 namespace scenec {
 void legalize_pbrt(PassContext& ctx) {
   const Dialect d = ctx.scene.dialect;
-  if (d == Dialect::PbrtV4) give_emitters_a_surface(ctx.scene, ctx.diags);
+  if (d == Dialect::PbrtV4) {
+    give_emitters_a_surface(ctx.scene, ctx.diags);
+    // pbrt-v4 makes every named spectrum texture as a reflectance too, and refuses an RGB
+    // value above 1 there ("RGB parameter ... used as an albedo has > 1 component").
+    for (Texture& t : ctx.scene.textures) {
+      if (t.cls != Texture::Class::Spectrum || t.type.empty()) continue;
+      for (Param& q : t.params.items())
+        if (q.type == ParamType::Rgb && std::any_of(q.floats.begin(), q.floats.end(), [](float v) { return v > 1; })) {
+          ctx.diags.warning(Group::Approximated, q.loc, q.name,
+                            fmt::format("\"{}\" of texture \"{}\" is above 1, which pbrt-v4 refuses in a spectrum texture: "
+                                        "clamped to 1",
+                                        q.name, t.name));
+          for (float& v : q.floats) v = std::min(v, 1.0f);
+        }
+    }
+  }
   for_each_plugin(ctx.scene, [&](PluginCategory cat, Plugin& p, const Material*) {
     if (cat == PluginCategory::Material && (p.type.empty() || p.type == "interface")) {
       if (!p.params.empty() && d == Dialect::PbrtV4) p.params = ParamList();

@@ -450,6 +450,9 @@ class Downgrade {
     };
     shapes(s_.shapes);
     for (auto& o : s_.objects) shapes(o.shapes);
+    // What 0.6 has no form of was dropped (its type cleared): out of the scene.
+    s_.drop_untyped_shapes();
+    std::erase_if(s_.order, [&](const EntityRef& e) { return e.kind == EntityRef::Kind::Light && s_.lights[e.index].type.empty(); });
   }
 
  private:
@@ -466,7 +469,11 @@ class Downgrade {
     if (p.type == "volpathmis" || p.type == "prbvolpath") p.type = "volpath";
     else if (p.type == "prb" || p.type == "prb_basic" || p.type == "prb_projective" || p.type == "direct_projective") p.type = "path";
     else if (p.type != "path" && p.type != "direct" && p.type != "volpath" && p.type != "ptracer")
-      e.unsupported({}, p.type, fmt::format("Mitsuba 0.6 has no {} integrator: kept, and Mitsuba 0.6 will refuse it", p.type));
+    {
+      e.unsupported({}, p.type, fmt::format("Mitsuba 0.6 has no {} integrator: path is used", p.type));
+      p.type = "path";
+      p.params = ParamList();
+    }
   }
   void texture(Texture& t) {
     PluginEdit e(t, d_, kM06);
@@ -538,7 +545,21 @@ class Downgrade {
       if (m.params.find("weight")) e.unsupported({}, "weight", "a textured blend weight has no 0.6 form");
     } else if (m.type == "principled" || m.type == "principledthin" || m.type == "pplastic" || m.type == "polarizer" ||
                m.type == "retarder" || m.type == "circular" || m.type == "measured_polarized" || m.type == "measured") {
-      e.unsupported({}, m.type, fmt::format("Mitsuba 0.6 has no {} BSDF: kept, and Mitsuba 0.6 will refuse it", m.type));
+      // A file 0.6 would refuse to load is no conversion: the BSDF becomes 0.6's default.
+      // The principled BSDFs' base colour is the nearest diffuse reflectance; the others get 0.6's default.
+      std::optional<Param> base;
+      if (const Param* b = m.params.find("baseColor"); b) base = *b;
+      else if (const Param* b2 = m.params.find("base_color"); b2) base = *b2;
+      e.unsupported({}, m.type, fmt::format("Mitsuba 0.6 has no {} BSDF: a diffuse BSDF {} is used", m.type,
+                                            base ? "of its base colour" : "of 0.5"));
+      m.type = "diffuse";
+      m.params = ParamList();
+      if (base) {
+        base->name = "reflectance";
+        m.params.add(*base);
+      } else {
+        m.params.add(ParamList::make_typed(ParamType::Rgb, "reflectance", {0.5f, 0.5f, 0.5f}, m.loc));
+      }
     }
   }
   void medium(Medium& m) {
@@ -546,8 +567,10 @@ class Downgrade {
   }
   void emitter(Plugin& p) {
     PluginEdit e(p, d_, kM06);
-    if (p.type == "projector" || p.type == "directionalarea")
-      e.unsupported({}, p.type, fmt::format("Mitsuba 0.6 has no {} emitter: kept, and 0.6 will refuse it", p.type));
+    if (p.type == "projector" || p.type == "directionalarea") {
+      e.unsupported({}, p.type, fmt::format("Mitsuba 0.6 has no {} emitter: dropped", p.type));
+      p.type.clear();
+    }
     if (p.type == "sunsky")
       e.approximated({}, "sunsky", "Mitsuba 0.6's sunsky uses an older sky model than Mitsuba 3's");
   }
@@ -555,7 +578,11 @@ class Downgrade {
     PluginEdit e(sh, d_, kM06);
     if (sh.type == "bsplinecurve" || sh.type == "linearcurve" || sh.type == "sdfgrid" || sh.type == "ellipsoids" ||
         sh.type == "ellipsoidsmesh" || sh.type == "merge" || sh.type == "blender")
-      e.unsupported({}, sh.type, fmt::format("Mitsuba 0.6 has no {} shape: kept, and 0.6 will refuse it", sh.type));
+    {
+      e.unsupported({}, sh.type, fmt::format("Mitsuba 0.6 has no {} shape: dropped", sh.type));
+      sh.type.clear();
+      return;
+    }
     flip_mirrored_sphere(sh, "flipNormals");
   }
 

@@ -49,9 +49,8 @@
         <ref id="blend_bsdf_1"/>
         <string name="weights" value="0.7, 0.3"/>
     </bsdf>
-    <bsdf type="principled" id="paint">
-        <rgb name="baseColor" value="0.8, 0.1, 0.1"/>
-        <float name="roughness" value="0.3"/>
+    <bsdf type="diffuse" id="paint">
+        <rgb name="reflectance" value="0.8, 0.1, 0.1"/>
     </bsdf>
     <shape type="rectangle">
         <transform name="toWorld">
