@@ -97,6 +97,15 @@ class Converter {
   Glass2Indices own_glass2_;
   uint32_t current_ = 0;  // the material being converted
   std::vector<uint32_t> mix_amounts_;  // mix materials, whose float amount pbrt-v3 reads as a spectrum
+  // A parameter that is 0, or names a constant float texture of 0.
+  bool is_zero_constant(const Param& p) const {
+    if (p.type == ParamType::Float) return !p.floats.empty() && p.floats[0] == 0;
+    if (p.type != ParamType::Texture || p.strings.empty()) return false;
+    const uint32_t t = s_.find_texture(p.strings[0]);
+    if (t == kNone || s_.textures[t].type != "constant" || s_.textures[t].cls != Texture::Class::Float) return false;
+    const Param* v = s_.textures[t].params.find("value");
+    return v && v->type == ParamType::Float && !v->floats.empty() && v->floats[0] == 0;
+  }
   int halt_spp_ = 0;      // the film's haltspp: LuxRender's sample count (0: none given)
   void report_glass2_conflicts();
   void camera();
@@ -515,7 +524,9 @@ void Converter::material(Material& m) {
   if (in.flag({"compo_visible_material"}) == false)
     d_.warning(Group::Unsupported, m.loc, "compo_visible_material", "a material hidden from the camera: pbrt shows it");
   // The bump map is pbrt-v3's; the distance LuxRender differentiates it over is its own.
-  if (auto b = renamed(in.get({"bumpmap"}), "bumpmap")) out.add(*b);
+  // A bump map of the constant 0 displaces nothing; LuxBlend writes one for every material,
+  // and pbrt-v3's bump mapping of a flat 0 can stop it ("Check failed: Ld.y() >= 0"): dropped.
+  if (auto b = renamed(in.get({"bumpmap"}), "bumpmap"); b && !is_zero_constant(*b)) out.add(*b);
   in.consume({"bumpmapsampledistance"});
   // LuxRender's roughness is the GGX alpha itself (SchlickDistribution: D with alpha^2 = u v).
   auto roughness = [&](double def) {
