@@ -325,9 +325,35 @@ void Converter::texture(Texture& t) {
     t.type = "mix";
     t.params = std::move(mix);
     return;
+  } else if (t.type == "dots" && t.cls == Texture::Class::Float) {
+    in.consume_all();  // pbrt-v1's dots, the same in LuxRender (both hand inside and outside to the pattern swapped)
+    return;
+  } else if (t.type == "dots") {
+    // LuxRender's dots are float only: a float pattern of the same inside 1 and outside 0
+    // driving a colour mix from outside to inside.
+    ParamList pattern;
+    for (const Param& q : t.params.items())
+      if (q.name != "inside" && q.name != "outside") pattern.add(q);
+    Texture c;
+    c.type = "dots";
+    c.cls = Texture::Class::Float;
+    c.name = t.name + "_dots";
+    c.loc = t.loc;
+    c.object_to_world = t.object_to_world;
+    c.params = std::move(pattern);
+    c.params.add(ParamList::make_float("inside", {1}, t.loc));
+    c.params.add(ParamList::make_float("outside", {0}, t.loc));
+    ParamList mix;
+    mix.add(ParamList::make_texture("amount", c.name, t.loc));
+    mix.add(renamed(in.get({"outside"}), "tex1").value_or(ParamList::make_typed(ParamType::Rgb, "tex1", {0, 0, 0}, t.loc)));
+    mix.add(renamed(in.get({"inside"}), "tex2").value_or(ParamList::make_typed(ParamType::Rgb, "tex2", {1, 1, 1}, t.loc)));
+    in.consume_all();
+    made_.push_back({std::move(c), {EntityRef::Kind::Texture, current_}});
+    t.type = "mix";
+    t.params = std::move(mix);
+    return;
   } else if (t.type == "checkerboard" || t.type == "constant" || t.type == "scale" || t.type == "mix" || t.type == "bilerp" ||
-             t.type == "dots" || t.type == "fbm" || t.type == "wrinkled" || t.type == "windy" || t.type == "marble" ||
-             t.type == "uv") {
+             t.type == "fbm" || t.type == "wrinkled" || t.type == "windy" || t.type == "marble" || t.type == "uv") {
     in.consume_all();  // pbrt-v1's textures, the same in LuxRender
     return;
   } else {
