@@ -88,6 +88,8 @@ void downgrade_material(Material& m, DiagnosticEngine& d) {
       }
   } else if (t == "conductor") {
     e.retype("metal");
+    // pbrt-v4's conductor is smooth unless told; pbrt-v3's metal defaults to roughness 0.01.
+    if (!e.get("roughness") && !e.get("uroughness") && !e.get("vroughness")) e.params().add(ParamList::make_float("roughness", {0}));
     downgrade_roughness(e, {"roughness", "uroughness", "vroughness"});
     if (Param* r = e.get("reflectance")) {
       e.retype("mirror");

@@ -44,6 +44,9 @@ Scale scale_of(const Param* s) {
   return r;
 }
 
+// The smallest microfacet roughness given to LuxRender (its lobes degenerate at 0).
+constexpr double kLuxMinRoughness = 1e-3;
+
 class Converter {
  public:
   Converter(Scene& s, DiagnosticEngine& d) : s_(s), d_(d) {}
@@ -396,7 +399,9 @@ void Converter::material(Material& m) {
         continue;
       }
       const double value = q && !q->floats.empty() ? q->floats[0] : def;
-      out.add(ParamList::make_float(name, {float(alpha(value, remap))}, m.loc));
+      // LuxRender's microfacet lobes degenerate at 0 (a smooth metal rendered at 0.61 of
+      // pbrt-v4's): the smallest roughness it renders well, a mirror-like lobe.
+      out.add(ParamList::make_float(name, {float(std::max(alpha(value, remap), kLuxMinRoughness))}, m.loc));
     }
   };
   auto keep = [&](const char* from, const char* to, std::initializer_list<float> def) {
