@@ -6,7 +6,7 @@
 # conversion to every target the table marks ✓ (and ≈ with --approximated, for the measured
 # error of an approximation).
 #   bash tests/render/support_probes.sh [--out DIR] [--report FILE.md] [--only FORMAT]
-#        [--approximated] [--no-render] [run.sh options: --res N --spp N --timeout S --keep]
+#        [--approximated] [--no-render] [run.sh options: --res N --spp N --timeout S --keep --resume]
 # Writes OUT/probes/FORMAT/KIND-PLUGIN.EXT, OUT/cases.txt, the renders under OUT/run, and
 # with --report a document: per probe and target the table's mark and the render's result,
 # the probes not rendered and why. Exit code: run.sh's (0 when no case failed).
@@ -23,7 +23,7 @@ while [ $# -gt 0 ]; do
     --approximated) marks="✓≈" ;;
     --no-render) norender=1 ;;
     --res|--spp|--timeout) pass+=("$1" "$2"); shift ;;
-    --keep) pass+=("$1") ;;
+    --keep|--resume) pass+=("$1") ;;
     -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
     *) echo "support_probes: unknown argument $1" >&2; exit 2 ;;
   esac
