@@ -359,7 +359,10 @@ run_case() {
 # What the scene holds, not its conversion: neither renderer renders a scene without an
 # integrator (Mitsuba's command line) or without lights (LuxRender).
 scene_content_re="no integrator specified|no light sources defined|nothing to render"
-missing_file_re="not found|missing textures|error reading pfm|can't fopen|unable to read from|couldn't open|could not open|cannot open|unable to open|failed to open|no such file|does not exist|error hashing file|error reading ply|can't open|file .* not exist"
+# A scene without lights renders black in pbrt and Mitsuba and is refused by LuxRender: the
+# scene's content, whether or not the source rendered (black).
+no_light_re="no light sources defined in scene"
+missing_file_re="not found|missing textures|unable to create camera|error reading pfm|can't fopen|unable to read from|couldn't open|could not open|cannot open|unable to open|failed to open|no such file|does not exist|error hashing file|error reading ply|can't open|file .* not exist"
 
 parse_scene() {
   local f=$1 scene=$2 targets label id ts t start=$SECONDS c src_err="" sp tfile err
@@ -419,7 +422,7 @@ parse_scene() {
       record "$f" "$label" "$t" undecided - - - - $((SECONDS - start)) "$err"
     elif [ -n "$src_err" ] && grep -qiE "$missing_file_re" "$tp"-*.log; then
       record "$f" "$label" "$t" missing-files - - - - $((SECONDS - start)) "target: $err; source: $src_err"
-    elif [ -n "$src_err" ] && grep -qiE "$scene_content_re" "$tp"-*.log; then
+    elif { [ -n "$src_err" ] && grep -qiE "$scene_content_re" "$tp"-*.log; } || grep -qiE "$no_light_re" "$tp"-*.log; then
       record "$f" "$label" "$t" both-refused - - - - $((SECONDS - start)) "target: $err; source: $src_err"
     else
       record "$f" "$label" "$t" refused - - - - $((SECONDS - start)) "target renderer: $err${src_err:+; the source does not render either: $src_err}"
