@@ -149,6 +149,11 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
               },
               [reads](const std::string& path, bool& wanted, std::string& err) {
                 if (!reads.allows(path)) return (err = reads.refusal(path, path), false);
+                // Without normals: written again so that the Mitsuba shape knows to keep
+                // pbrt's flat faces (face_normals), which Mitsuba would smooth.
+                bool normals = true;
+                if (!ply_has_normals(path, normals, err)) return false;
+                if (!normals) return wanted = true, true;
                 return ply_has_polygons(path, wanted, err);
               });
         });

@@ -828,6 +828,8 @@ void Converter::shape(Shape& sh) {
     bool known = false;
     for (const MeshAsset& a : s_.mesh_assets)
       if (a.path == file) known = true, has_normals = a.has_normals();
+    // pbrt renders a mesh without normals flat; Mitsuba would compute smooth vertex normals.
+    if (known && !has_normals) out.add(ParamList::make_bool("face_normals", true, sh.loc));
     const bool swaps = m.block<3, 3>(0, 0).determinant() < 0;
     if (!known && (sh.reverse_orientation || swaps))
       d_.warning(Group::Approximated, sh.loc, "orientation",

@@ -247,6 +247,27 @@ bool ply_has_polygons(const std::string& path, bool& polygons, std::string& erro
   return true;
 }
 
+bool ply_has_normals(const std::string& path, bool& normals, std::string& error) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) { error = "cannot open"; return false; }
+  std::string line, element;
+  normals = false;
+  for (int lines = 0; std::getline(in, line) && lines < 10000; ++lines) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line == "end_header") return true;
+    std::istringstream ls(line);
+    std::string w, t, name;
+    ls >> w;
+    if (w == "element") ls >> element;
+    if (w == "property" && element == "vertex") {
+      ls >> t >> name;
+      if (name == "nx") normals = true;
+    }
+  }
+  error = "no end_header";
+  return false;
+}
+
 bool read_ply(const std::string& path, PlyMesh& out, std::string& error) {
   LoadResult r = load_file(path);
   if (!r.buffer) { error = r.error; return false; }

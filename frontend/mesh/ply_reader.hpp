@@ -25,4 +25,8 @@ bool read_ply_text(std::string_view bytes, PlyMesh& out, std::string& error);
 // False, with `error`, when the file cannot be read.
 bool ply_has_polygons(const std::string& path, bool& polygons, std::string& error);
 
+// Whether a PLY file's vertices carry normals (nx, ny, nz), from its header alone. Without
+// them pbrt renders the faces flat and Mitsuba 3 computes smooth vertex normals.
+bool ply_has_normals(const std::string& path, bool& normals, std::string& error);
+
 }  // namespace scenec

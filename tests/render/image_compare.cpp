@@ -99,9 +99,12 @@ bool compare(const Image& s1, const Image& s2, const Image& t1, const Image& t2,
     const double lb = luminance(b);
     out.lum_baseline = lb > 0 ? luminance(c) / lb : 1;
   }
-  out.ratio_raw = out.floor > 0 ? out.error / out.floor : (out.error > 0 ? INFINITY : 1);
-  const double allowed = out.floor + out.baseline;
-  out.ratio = allowed > 0 ? out.error / allowed : (out.error > 0 ? INFINITY : 1);
+  // Noise-free renders (direct light from a delta light, no random choice left) have no
+  // floor; two renderers' arithmetic still differs in the third digit: a floor of 1e-6
+  // (a relative RMS difference of 0.1 %) at least.
+  constexpr double kArithmeticFloor = 1e-6;
+  out.ratio_raw = out.error / std::max(out.floor, kArithmeticFloor);
+  out.ratio = out.error / std::max(out.floor + out.baseline, kArithmeticFloor);
   out.lum_source = luminance(s, &out.mean_source);
   out.lum_target = luminance(t, &out.mean_target);
   out.lum_ratio = out.lum_source > 0 ? out.lum_target / out.lum_source : (out.lum_target > 0 ? INFINITY : 1);

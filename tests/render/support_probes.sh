@@ -36,7 +36,8 @@ rm -rf "$probes"
 mkdir -p "$probes/textures"
 cp "$top/corpus/render/textures/grid.png" "$probes/textures/"
 
-# The files probes read: a tetrahedron with normals and uv, as PLY and OBJ.
+# The files probes read: a tetrahedron with uv (no normals: made-up ones would disagree
+# with its faces, which renderers resolve differently), as PLY and OBJ.
 cat >"$probes/probe.ply" <<'EOF'
 ply
 format ascii 1.0
@@ -44,18 +45,15 @@ element vertex 4
 property float x
 property float y
 property float z
-property float nx
-property float ny
-property float nz
 property float u
 property float v
 element face 4
 property list uchar int vertex_indices
 end_header
-0 1 0 0 1 0 0.5 1
--1 -0.5 0.6 -0.8 -0.4 0.5 0 0
-1 -0.5 0.6 0.8 -0.4 0.5 1 0
-0 -0.5 -1 0 -0.4 -0.9 0.5 0.5
+0 1 0 0.5 1
+-1 -0.5 0.6 0 0
+1 -0.5 0.6 1 0
+0 -0.5 -1 0.5 0.5
 3 0 1 2
 3 0 2 3
 3 0 3 1

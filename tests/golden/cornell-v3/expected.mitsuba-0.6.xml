@@ -47,22 +47,27 @@
     </bsdf>
     <shape type="ply">
         <string name="filename" value="out-meshes/mesh_00000.ply"/>
+        <boolean name="faceNormals" value="true"/>
         <ref id="white"/>
     </shape>
     <shape type="ply">
         <string name="filename" value="out-meshes/mesh_00001.ply"/>
+        <boolean name="faceNormals" value="true"/>
         <ref id="white"/>
     </shape>
     <shape type="ply">
         <string name="filename" value="out-meshes/mesh_00002.ply"/>
+        <boolean name="faceNormals" value="true"/>
         <ref id="white"/>
     </shape>
     <shape type="ply">
         <string name="filename" value="out-meshes/mesh_00003.ply"/>
+        <boolean name="faceNormals" value="true"/>
         <ref id="red"/>
     </shape>
     <shape type="ply">
         <string name="filename" value="out-meshes/mesh_00004.ply"/>
+        <boolean name="faceNormals" value="true"/>
         <ref id="green"/>
     </shape>
     <shape type="sphere">
@@ -91,6 +96,7 @@
     </shape>
     <shape type="ply">
         <string name="filename" value="out-meshes/mesh_00005.ply"/>
+        <boolean name="faceNormals" value="true"/>
         <ref id="green"/>
         <emitter type="area">
             <rgb name="radiance" value="17, 12, 4"/>

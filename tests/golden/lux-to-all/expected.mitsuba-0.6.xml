@@ -112,6 +112,7 @@
     </emitter>
     <shape type="ply">
         <string name="filename" value="out-meshes/mesh_00000.ply"/>
+        <boolean name="faceNormals" value="true"/>
         <ref id="floor"/>
     </shape>
     <shape type="sphere">

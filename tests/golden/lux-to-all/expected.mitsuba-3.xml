@@ -110,6 +110,7 @@
     </emitter>
     <shape type="ply">
         <string name="filename" value="out-meshes/mesh_00000.ply"/>
+        <boolean name="face_normals" value="true"/>
         <ref id="floor"/>
     </shape>
     <shape type="sphere">

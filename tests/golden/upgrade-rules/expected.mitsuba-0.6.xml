@@ -67,6 +67,7 @@
     </bsdf>
     <shape type="ply">
         <string name="filename" value="out-meshes/mesh_00000.ply"/>
+        <boolean name="faceNormals" value="true"/>
         <ref id="material_3"/>
     </shape>
     <bsdf type="diffuse" id="material_4_bsdf"/>

@@ -66,6 +66,7 @@
     </bsdf>
     <shape type="ply">
         <string name="filename" value="out-meshes/mesh_00000.ply"/>
+        <boolean name="face_normals" value="true"/>
         <ref id="material_3"/>
     </shape>
     <bsdf type="diffuse" id="material_4_bsdf"/>
