@@ -204,6 +204,16 @@ void run_passes(Scene& s, Dialect from, Dialect to, DiagnosticEngine& d) {
   pm.run(ctx, timer);
 }
 
+// Whether `key` names a plugin of kind `c` in any of the formats.
+bool is_plugin_name(PluginCategory c, const std::string& key) {
+  for (Dialect d : {Dialect::PbrtV3, Dialect::PbrtV4, Dialect::Lux})
+    if (find_plugin_schema(d, c, key)) return true;
+  for (Dialect d : {Dialect::Mitsuba06, Dialect::Mitsuba3})
+    for (auto n : mitsuba_plugins(d, c))
+      if (n == key) return true;
+  return false;
+}
+
 Verdict convert(Dialect from, Dialect to, PluginCategory c, const std::string& type) {
   const SourceLoc at{0, 1};
   Scene s = probe(from, c, type, at);
@@ -214,9 +224,13 @@ Verdict convert(Dialect from, Dialect to, PluginCategory c, const std::string& t
     // Notes say nothing about the plugin; a file the probe cannot provide (a mesh to read)
     // is not the conversion's doing.
     if (x.loc != at || x.severity == Severity::Note || x.group == Group::Io) continue;
-    if (x.group == Group::Unsupported && (x.key == type || v.mark != 'n')) {
-      // The plugin itself not carried outranks a dropped parameter.
-      if (x.key == type || v.mark == 'y') v = {'n', x.message};
+    // The plugin not carried: the diagnostic is about it, or about the plugin it became on
+    // the way (kdsubsurface -> subsurface, which the target lacks).
+    const bool plugin_level = x.key == type || is_plugin_name(c, x.key);
+    if (x.group == Group::Unsupported && plugin_level) {
+      v = {'n', x.message};
+    } else if (x.group == Group::Unsupported && v.mark == 'y') {
+      v = {'n', x.message};  // a part of it dropped
     } else if (x.group == Group::Approximated && v.mark == 'y') {
       v = {'~', x.message};
     }

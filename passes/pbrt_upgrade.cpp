@@ -93,6 +93,9 @@ void upgrade_material(Material& m, Scene& s, DiagnosticEngine& d) {
     e.drop("Kt", 0.f, "pbrt-v4 coateddiffuse has no transmission");
     e.drop("opacity", 1.f, "pbrt-v4 materials have no opacity (use the shape's \"alpha\")");
   } else if (t == "substrate") {
+    // Rendered, a default substrate sphere comes out darker in pbrt-v4: the models differ.
+    e.approximated({}, "substrate", "substrate -> coateddiffuse: pbrt-v3's is Ashikhmin and Shirley's Fresnel blend, "
+                                    "pbrt-v4's a simulated dielectric coat over a diffuse base (the same look, other values)");
     e.retype("coateddiffuse");
     to_reflectance();
     upgrade_roughness(e, {{"uroughness", 0.1f}, {"vroughness", 0.1f}});
@@ -152,7 +155,12 @@ void upgrade_material(Material& m, Scene& s, DiagnosticEngine& d) {
                                       "Kd*transmit; the glossy lobe (Ks) is dropped");
     e.params().erase("roughness");
     e.params().erase("remaproughness");
+  } else if (t == "subsurface") {
+    e.approximated({}, "subsurface", "subsurface: pbrt-v3's and pbrt-v4's read the same parameters but differ in their "
+                                     "BSSRDF (a default sphere renders a few percent apart)");
   } else if (t == "kdsubsurface") {
+    e.approximated({}, "kdsubsurface", "kdsubsurface -> subsurface by reflectance: pbrt-v4 inverts the diffuse reflectance "
+                                       "with its own BSSRDF tables (the same look, other values)");
     e.retype("subsurface");
     to_reflectance();
   } else if (t == "fourier") {
