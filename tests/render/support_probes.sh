@@ -6,7 +6,10 @@
 # conversion to every target the table marks ✓ (and ≈ with --approximated, for the measured
 # error of an approximation).
 #   bash tests/render/support_probes.sh [--out DIR] [--report FILE.md] [--only FORMAT]
-#        [--approximated] [--no-render] [run.sh options: --res N --spp N --timeout S --keep --resume]
+#        [--approximated] [--no-render] [--report-only] [run.sh options: --res N --spp N --timeout S
+#        --keep --resume]
+# --report-only writes the document from OUT/run/results.tsv as it is (a sweep merged with
+# the cases rendered again after a fix).
 # Writes OUT/probes/FORMAT/KIND-PLUGIN.EXT, OUT/cases.txt, the renders under OUT/run, and
 # with --report a document: per probe and target the table's mark and the render's result,
 # the probes not rendered and why. Exit code: run.sh's (0 when no case failed).
@@ -14,7 +17,7 @@ set -u
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
 scenec=${SCENEC:-$top/build/scenec}
-out=$top/build/render-support report="" only="" marks="✓" norender=0 pass=()
+out=$top/build/render-support report="" only="" marks="✓" norender=0 reportonly=0 pass=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) out=$2; shift ;;
@@ -22,9 +25,10 @@ while [ $# -gt 0 ]; do
     --only) only=$2; shift ;;
     --approximated) marks="✓≈" ;;
     --no-render) norender=1 ;;
+    --report-only) reportonly=1 ;;
     --res|--spp|--timeout) pass+=("$1" "$2"); shift ;;
     --keep|--resume) pass+=("$1") ;;
-    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
     *) echo "support_probes: unknown argument $1" >&2; exit 2 ;;
   esac
   shift
@@ -152,8 +156,11 @@ done <"$out/rows.tsv"
 echo "support_probes: $(wc -l <"$out/cases.txt") probes, $(wc -l <"$out/not-rendered.tsv") rows not rendered"
 
 [ $norender -eq 1 ] && exit 0
-bash "$here/run.sh" --cases "$out/cases.txt" --out "$out/run" "${pass[@]}"
-rc=$?
+rc=0
+if [ $reportonly -eq 0 ]; then
+  bash "$here/run.sh" --cases "$out/cases.txt" --out "$out/run" "${pass[@]}"
+  rc=$?
+fi
 
 if [ -n "$report" ]; then
   {
