@@ -102,7 +102,6 @@ void give_emitters_a_surface(Scene& s, DiagnosticEngine& d) {
       m.params.add(ParamList::make_typed(ParamType::Rgb, "reflectance", {0, 0, 0}));
       s.materials.push_back(std::move(m));
       black = uint32_t(s.materials.size() - 1);
-      s.order.insert(s.order.begin(), {EntityRef::Kind::Material, black});
     }
     d.warning(Group::Approximated, sh.loc, "interface-emitter",
               "pbrt-v4 ignores an area light on an \"interface\" material: the emitter gets a black diffuse surface, which "
@@ -112,6 +111,17 @@ void give_emitters_a_surface(Scene& s, DiagnosticEngine& d) {
   for (Shape& sh : s.shapes) fix(sh);
   for (ObjectDef& o : s.objects)
     for (Shape& sh : o.shapes) fix(sh);
+  if (black == kNone) return;
+  // Defined just before its first user (a streamed window defines it where the whole file does).
+  auto uses = [&](const EntityRef& e) {
+    if (e.kind == EntityRef::Kind::Shape) return s.shapes[e.index].material == black;
+    if (e.kind == EntityRef::Kind::Object)
+      for (const Shape& sh : s.objects[e.index].shapes)
+        if (sh.material == black) return true;
+    return false;
+  };
+  auto it = std::find_if(s.order.begin(), s.order.end(), uses);
+  s.order.insert(it, {EntityRef::Kind::Material, black});
 }
 
 }  // namespace scenec

@@ -112,7 +112,12 @@ class Converter {
       t.type = "irregulardata";
       t.cls = Texture::Class::Spectrum;
       t.loc = q.loc;
-      t.name = unique_texture_name(fmt::format("{}-{}-spectrum", before.index, q.name));
+      // Named after the entity, or its place in the file: streamed, an entity has another
+      // index in each window.
+      const std::string owner = !p_name(p).empty() ? p_name(p)
+                                : q.loc.valid()    ? fmt::format("{}_{}", q.loc.file, q.loc.offset)
+                                                   : fmt::format("{}", before.index);
+      t.name = unique_texture_name(fmt::format("{}-{}-spectrum", owner, q.name));
       std::vector<float> wl, v;
       for (size_t i = 0; i + 1 < q.floats.size(); i += 2) {
         wl.push_back(q.floats[i]);
@@ -124,6 +129,14 @@ class Converter {
       made_.push_back({std::move(t), before});
     }
     for (const std::string& n : dropped) p.params.erase(n);
+  }
+  // The name of a named material or texture (lights and area lights have none).
+  std::string p_name(const Plugin& p) const {
+    for (const Material& m : s_.materials)
+      if (&m == &p) return m.name;
+    for (const Texture& t : s_.textures)
+      if (&t == &p) return t.name;
+    return {};
   }
   std::string unique_texture_name(const std::string& base) {
     std::string n = base;
