@@ -149,11 +149,6 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
               },
               [reads](const std::string& path, bool& wanted, std::string& err) {
                 if (!reads.allows(path)) return (err = reads.refusal(path, path), false);
-                // Without normals: written again so that the Mitsuba shape knows to keep
-                // pbrt's flat faces (face_normals), which Mitsuba would smooth.
-                bool normals = true;
-                if (!ply_has_normals(path, normals, err)) return false;
-                if (!normals) return wanted = true, true;
                 return ply_has_polygons(path, wanted, err);
               });
         });
@@ -167,6 +162,24 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
     }
     if (stage == PassStage::Window) return;
     pm.add("pbrt-to-mitsuba", [v3 = source == Dialect::PbrtV3](PassContext& c) { pbrt_to_mitsuba(c, v3); });
+    // A PLY file without normals: pbrt renders its faces flat, Mitsuba would smooth them.
+    pm.add("ply-face-normals", [dir = folder_of(input), reads](PassContext& c) {
+      auto fix = [&](Shape& sh) {
+        if (sh.type != "ply" || sh.params.has("face_normals")) return;
+        const auto f = sh.params.get_string("filename");
+        if (!f) return;
+        for (const MeshAsset& a : c.scene.mesh_assets)
+          if (a.path == *f) return;  // written by us: pbrt-to-mitsuba knows its normals
+        const fs::path p = fs::path(*f).is_absolute() ? fs::path(*f) : dir / *f;
+        bool normals = true;
+        std::string err;
+        if (reads.allows(p) && ply_has_normals(p.string(), normals, err) && !normals)
+          sh.params.add(ParamList::make_bool("face_normals", true, sh.loc));
+      };
+      for (Shape& sh : c.scene.shapes) fix(sh);
+      for (ObjectDef& o : c.scene.objects)
+        for (Shape& sh : o.shapes) fix(sh);
+    });
     if (t == Dialect::Mitsuba06) pm.add("mitsuba-version", [t](PassContext& c) { convert_mitsuba_version(c, t); });
     check_output(t);
   } else if (mitsuba_in) {

@@ -18,8 +18,7 @@ void inline_ply_meshes(PassContext& ctx, const std::filesystem::path& input_dir,
       // A file that cannot be read is reported by the asset plan, which copies it.
       if (!want(path.string(), wanted, err) || !wanted) return;
       ctx.diags.note(Group::Assumption, f->loc, f->strings[0],
-                     fmt::format("\"{}\" is written again for Mitsuba (faces of more than 3 vertices, which Mitsuba 3 cannot "
-                                 "read, or no normals, for which it needs face_normals)",
+                     fmt::format("\"{}\" has faces of more than 3 vertices, which Mitsuba 3 cannot read: written again as triangles",
                                  f->strings[0]));
     }
     if (!read(path.string(), m, err)) {

@@ -18,8 +18,7 @@ using WantMesh = std::function<bool(const std::string& path, bool& wanted, std::
 
 // Runs on pbrt-v3, pbrt-v4 or LuxRender scenes ("plymesh" shapes); `input_dir` is where
 // relative file names resolve. With `want`, only the files it picks are inlined (a Mitsuba
-// target's PLY files with polygons, which Mitsuba 3 cannot read, or without normals: written
-// again, as triangles, and known to have no normals).
+// target's PLY files with polygons, which Mitsuba 3 cannot read: written again as triangles).
 void inline_ply_meshes(PassContext& ctx, const std::filesystem::path& input_dir, const ReadMesh& read,
                        const WantMesh& want = {});
 

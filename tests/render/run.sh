@@ -160,9 +160,12 @@ tree_path() {
   esac
   local src=$root/$coll dst=$out/tree/$mirror
   [ -z "$coll" ] && src=$root
-  if [ ! -d "$dst/$coll" ]; then
+  # Mirrored once; again (adding what is missing) when a file came after the mirror was made.
+  local want
+  if [ -z "$coll" ]; then want="$dst/$(basename "$src")/${p#"$root"/}"; else want="$dst/${p#"$root"/}"; fi
+  if [ ! -d "$dst/$coll" ] || [ ! -e "$want" ]; then
     mkdir -p "$dst"
-    cp -rs "$src" "$dst/" 2>/dev/null || { mkdir -p "$dst/$coll"; cp -rs "$src"/. "$dst/$coll"/; }
+    cp -rsn "$src" "$dst/" 2>/dev/null || { mkdir -p "$dst/$coll"; cp -rsn "$src"/. "$dst/$coll"/; }
   fi
   if [ -z "$coll" ]; then echo "$dst/$(basename "$src")/${p#"$root"/}"; else echo "$dst/${p#"$root"/}"; fi
 }
