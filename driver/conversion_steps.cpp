@@ -34,6 +34,24 @@
 namespace scenec {
 namespace fs = std::filesystem;
 
+namespace {
+
+// A PLY file read into a mesh asset, under the read policy.
+ReadMesh ply_reader(const ReadPolicy& reads) {
+  return [reads](const std::string& path, MeshAsset& m, std::string& err) {
+    if (!reads.allows(path)) return (err = reads.refusal(path, path), false);
+    PlyMesh mesh;
+    if (!read_ply(path, mesh, err)) return false;
+    m.P = std::move(mesh.P);
+    m.N = std::move(mesh.N);
+    m.uv = std::move(mesh.uv);
+    m.indices = std::move(mesh.indices);
+    return true;
+  };
+}
+
+}  // namespace
+
 void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, Dialect source, SourceManager& sm,
                            const fs::path& input, const fs::path& out_path, PassStage stage,
                            const Glass2Indices* lux_glass2) {
@@ -65,16 +83,7 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
     });
   } else if (o.mesh_format == "inline" && per_window) {
     pm.add("inline-ply-meshes", [dir = folder_of(input), reads](PassContext& c) {
-      inline_ply_meshes(c, dir, [reads](const std::string& path, MeshAsset& m, std::string& err) {
-        if (!reads.allows(path)) return (err = reads.refusal(path, path), false);
-        PlyMesh mesh;
-        if (!read_ply(path, mesh, err)) return false;
-        m.P = std::move(mesh.P);
-        m.N = std::move(mesh.N);
-        m.uv = std::move(mesh.uv);
-        m.indices = std::move(mesh.indices);
-        return true;
-      });
+      inline_ply_meshes(c, dir, ply_reader(reads));
     });
   }
   // pbrt's spectrum files as the values they hold, for every target (only pbrt reads the
@@ -137,16 +146,7 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
         pm.add("triangulate-ply-for-mitsuba", [dir = folder_of(input), reads](PassContext& c) {
           inline_ply_meshes(
               c, dir,
-              [reads](const std::string& path, MeshAsset& m, std::string& err) {
-                if (!reads.allows(path)) return (err = reads.refusal(path, path), false);
-                PlyMesh mesh;
-                if (!read_ply(path, mesh, err)) return false;
-                m.P = std::move(mesh.P);
-                m.N = std::move(mesh.N);
-                m.uv = std::move(mesh.uv);
-                m.indices = std::move(mesh.indices);
-                return true;
-              },
+              ply_reader(reads),
               [reads](const std::string& path, bool& wanted, std::string& err) {
                 if (!reads.allows(path)) return (err = reads.refusal(path, path), false);
                 return ply_has_polygons(path, wanted, err);

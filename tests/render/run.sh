@@ -171,6 +171,33 @@ tree_path() {
 }
 
 # --- one scene, its cases ----------------------------------------------------------------------
+# scene_label SCENE: the scene as the results name it (corpus/... for both corpora).
+scene_label() {
+  local l=${1#"$shared"/}
+  echo "${l#"$top"/}"
+}
+# done_before LABEL: with --resume, whether the results already hold the scene.
+done_before() {
+  [ $resume -eq 1 ] && awk -F'\t' -v s="$1" '$2 == s { found = 1 } END { exit !found }' "$results"
+}
+# case_setup FORMAT SCENE LABEL: the case folder (d, caselog) and the scene's place in the
+# mirrored tree (ts, tdir, ext, base, orig), without the copies of an earlier run.
+case_setup() {
+  local id
+  id=$(echo "$3" | tr '/ ' '__')
+  d=$out/cases/$id
+  rm -rf "$d"
+  mkdir -p "$d"
+  caselog=$d/case.log
+  ts=$(tree_path "$2")
+  tdir=$(dirname "$ts")
+  ext=$(ext_of "$1")
+  base=$(basename "$ts")
+  base=${base%.*}
+  orig=$ts
+  # The copies and conversions of an earlier run beside it (the mirrored tree persists).
+  rm -rf "$tdir/$base".rt[0-9-]*
+}
 counted_fail=0
 record() { # source scene target status ratio lum noise warnings seconds note
   printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$@" >>"$results"
@@ -179,31 +206,15 @@ record() { # source scene target status ratio lum noise warnings seconds note
 
 run_scene() {
   local f=$1 scene=$2 targets=$3 opts=$4 label expect=""
-  label=${scene#"$shared"/}
-  label=${label#"$top"/}
-  if [ $resume -eq 1 ] && awk -F'\t' -v s="$label" '$2 == s { found = 1 } END { exit !found }' "$results"; then
-    return
-  fi
+  label=$(scene_label "$scene")
+  done_before "$label" && return
   rres=$res
   local rspp=$spp
   for o in $opts; do
     case "$o" in res=*) rres=${o#res=} ;; spp=*) rspp=${o#spp=} ;; approx=*) expect=${o#approx=} ;; esac
   done
   [ "$targets" = all ] && targets=$(echo $formats | tr ' ' '\n' | grep -vx "$f" | paste -sd, -)
-  local id ts
-  id=$(echo "$label" | tr '/ ' '__')
-  d=$out/cases/$id
-  rm -rf "$d"
-  mkdir -p "$d"
-  caselog=$d/case.log
-  ts=$(tree_path "$scene")
-  tdir=$(dirname "$ts")
-  ext=$(ext_of "$f")
-  base=$(basename "$ts")
-  base=${base%.*}
-  orig=$ts
-  # The copies and conversions of an earlier run beside it (the mirrored tree persists).
-  rm -rf "$tdir/$base".rt[0-9-]*
+  case_setup "$f" "$scene" "$label"
   local t
   for t in ${targets//,/ }; do
     local want=pass
@@ -368,26 +379,12 @@ no_light_re="no light sources defined in scene"
 missing_file_re="not found|missing textures|unable to create camera|error reading pfm|can't fopen|unable to read from|couldn't open|could not open|cannot open|unable to open|failed to open|no such file|does not exist|error hashing file|error reading ply|can't open|file .* not exist"
 
 parse_scene() {
-  local f=$1 scene=$2 targets label id ts t start=$SECONDS c src_err="" sp tfile err
-  label=${scene#"$shared"/}
-  label=${label#"$top"/}
-  if [ $resume -eq 1 ] && awk -F'\t' -v s="$label" '$2 == s { found = 1 } END { exit !found }' "$results"; then
-    return
-  fi
+  local f=$1 scene=$2 targets label t start=$SECONDS c src_err="" sp tfile err
+  label=$(scene_label "$scene")
+  done_before "$label" && return
   targets=$(echo $formats | tr ' ' '\n' | grep -vx "$f" | paste -sd' ' -)
   rres=$res
-  id=$(echo "$label" | tr '/ ' '__')
-  d=$out/cases/$id
-  rm -rf "$d"
-  mkdir -p "$d"
-  caselog=$d/case.log
-  ts=$(tree_path "$scene")
-  tdir=$(dirname "$ts")
-  ext=$(ext_of "$f")
-  base=$(basename "$ts")
-  base=${base%.*}
-  orig=$ts
-  rm -rf "$tdir/$base".rt[0-9-]*
+  case_setup "$f" "$scene" "$label"
   sp=$d/source
   if ! c=$(source_copy "$spp"); then
     # The harness cannot make its small copy (no sensor in the main file, a crop window):
