@@ -286,8 +286,11 @@ image_warnings() {
 }
 
 # first_error LOG...: the first line of the logs that says what went wrong.
+# Without colour codes, LuxRender's time stamps, or this run's tree: the results read the
+# same from one run to the next.
 first_error() {
-  grep -hiE "error|severe|fatal|exception|unknown|not found|couldn't|cannot|timed out" "$@" 2>/dev/null | grep -v "Duplicate registration" | sed 's/\x1b\[[0-9;]*m//g' | head -1 | cut -c1-200
+  grep -hiE "error|severe|fatal|exception|unknown|not found|couldn't|cannot|timed out" "$@" 2>/dev/null | grep -v "Duplicate registration" |
+    sed -e 's/\x1b\[[0-9;]*m//g' -e 's/\[Lux [^]]*\] //' -e "s|$out/tree/[a-z]*/||g" -e "s|$shared/|../shared/|g" | head -1 | cut -c1-200
 }
 
 # run_case SOURCE LABEL TARGET EXPECT SPP: one case. A case whose mean luminance moves by
