@@ -156,6 +156,32 @@ class Converter {
     return p;
   }
 
+  // LuxRender has `t`'s pattern as a float texture only: a float copy of it, 1 where `one`
+  // is and 0 where `zero` is (made, printed before `t`), and `t` a colour mix from `zero`'s
+  // value to `one`'s by it.
+  void float_pattern_mix(Texture& t, std::optional<Param> one_value, std::optional<Param> zero_value, const char* one,
+                         const char* zero, const char* suffix) {
+    Texture c;
+    c.type = t.type;
+    c.cls = Texture::Class::Float;
+    c.name = t.name + suffix;
+    c.loc = t.loc;
+    c.object_to_world = t.object_to_world;
+    c.params.add(ParamList::make_float(one, {1}, t.loc));
+    c.params.add(ParamList::make_float(zero, {0}, t.loc));
+    for (const Param& q : t.params.items())
+      if (q.name != one && q.name != zero) c.params.add(q);
+    ParamList mix;
+    mix.add(ParamList::make_texture("amount", c.name, t.loc));
+    if (zero_value) zero_value->name = "tex1";
+    if (one_value) one_value->name = "tex2";
+    mix.add(zero_value.value_or(ParamList::make_typed(ParamType::Rgb, "tex1", {0, 0, 0}, t.loc)));
+    mix.add(one_value.value_or(ParamList::make_typed(ParamType::Rgb, "tex2", {1, 1, 1}, t.loc)));
+    made_.push_back({std::move(c), {EntityRef::Kind::Texture, current_}});
+    t.type = "mix";
+    t.params = std::move(mix);
+  }
+
   Scene& s_;
   DiagnosticEngine& d_;
   // Textures made for an entity (a float checker for a colour one, a fresnel colour for a
@@ -321,25 +347,10 @@ void Converter::texture(Texture& t) {
   } else if (t.type == "checkerboard" && t.cls == Texture::Class::Spectrum) {
     // LuxRender's checkerboard is float only: a float checker (1 in tex1's cells, 0 in
     // tex2's) driving a colour mix from tex2 to tex1 (DESIGN.md §3).
-    Texture c;
-    c.type = "checkerboard";
-    c.cls = Texture::Class::Float;
-    c.name = t.name + "_checks";
-    c.loc = t.loc;
-    c.object_to_world = t.object_to_world;
-    c.params.add(ParamList::make_float("tex1", {1}, t.loc));
-    c.params.add(ParamList::make_float("tex2", {0}, t.loc));
-    for (const Param& q : t.params.items())
-      if (q.name != "tex1" && q.name != "tex2") c.params.add(q);
-    ParamList mix;
-    mix.add(ParamList::make_texture("amount", c.name, t.loc));
-    mix.add(renamed(in.get({"tex2"}), "tex1").value_or(ParamList::make_typed(ParamType::Rgb, "tex1", {0, 0, 0}, t.loc)));
-    mix.add(renamed(in.get({"tex1"}), "tex2").value_or(ParamList::make_typed(ParamType::Rgb, "tex2", {1, 1, 1}, t.loc)));
+    auto one = renamed(in.get({"tex1"}), "tex1"), zero = renamed(in.get({"tex2"}), "tex2");
     in.consume({"dimension", "aamode"});
     report_unused(t, d_, "texture");
-    made_.push_back({std::move(c), {EntityRef::Kind::Texture, current_}});
-    t.type = "mix";
-    t.params = std::move(mix);
+    float_pattern_mix(t, one, zero, "tex1", "tex2", "_checks");
     return;
   } else if (t.type == "dots" && t.cls == Texture::Class::Float) {
     in.consume_all();  // pbrt-v1's dots, the same in LuxRender (both hand inside and outside to the pattern swapped)
@@ -347,26 +358,9 @@ void Converter::texture(Texture& t) {
   } else if (t.type == "dots") {
     // LuxRender's dots are float only: a float pattern of the same inside 1 and outside 0
     // driving a colour mix from outside to inside.
-    ParamList pattern;
-    for (const Param& q : t.params.items())
-      if (q.name != "inside" && q.name != "outside") pattern.add(q);
-    Texture c;
-    c.type = "dots";
-    c.cls = Texture::Class::Float;
-    c.name = t.name + "_dots";
-    c.loc = t.loc;
-    c.object_to_world = t.object_to_world;
-    c.params = std::move(pattern);
-    c.params.add(ParamList::make_float("inside", {1}, t.loc));
-    c.params.add(ParamList::make_float("outside", {0}, t.loc));
-    ParamList mix;
-    mix.add(ParamList::make_texture("amount", c.name, t.loc));
-    mix.add(renamed(in.get({"outside"}), "tex1").value_or(ParamList::make_typed(ParamType::Rgb, "tex1", {0, 0, 0}, t.loc)));
-    mix.add(renamed(in.get({"inside"}), "tex2").value_or(ParamList::make_typed(ParamType::Rgb, "tex2", {1, 1, 1}, t.loc)));
+    auto one = renamed(in.get({"inside"}), "inside"), zero = renamed(in.get({"outside"}), "outside");
     in.consume_all();
-    made_.push_back({std::move(c), {EntityRef::Kind::Texture, current_}});
-    t.type = "mix";
-    t.params = std::move(mix);
+    float_pattern_mix(t, one, zero, "inside", "outside", "_dots");
     return;
   } else if (t.type == "checkerboard" || t.type == "constant" || t.type == "scale" || t.type == "mix" || t.type == "bilerp" ||
              t.type == "fbm" || t.type == "wrinkled" || t.type == "windy" || t.type == "marble" || t.type == "uv") {
