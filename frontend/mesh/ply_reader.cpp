@@ -90,20 +90,19 @@ class Body {
   size_t pos_ = 0;
 };
 
-}  // namespace
-
-bool read_ply_text(std::string_view bytes, PlyMesh& out, std::string& error) {
+// The header: format, elements and their properties; `body` is where the data start.
+bool parse_header(std::string_view bytes, Fmt& fmt, std::vector<Element>& elements, size_t& body, std::string& error) {
   size_t end = bytes.find("end_header");
   if (bytes.substr(0, 3) != "ply" || end == std::string_view::npos) {
     error = "not a PLY file (no \"ply\" magic or no end_header)";
     return false;
   }
-  size_t body = bytes.find('\n', end);
+  body = bytes.find('\n', end);
   if (body == std::string_view::npos) { error = "truncated header"; return false; }
+  ++body;
   std::istringstream hdr{std::string(bytes.substr(0, end))};
   std::string line;
-  Fmt fmt = Fmt::Ascii;
-  std::vector<Element> elements;
+  fmt = Fmt::Ascii;
   while (std::getline(hdr, line)) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     std::istringstream ls(line);
@@ -135,15 +134,37 @@ bool read_ply_text(std::string_view bytes, PlyMesh& out, std::string& error) {
         p.count_type = *c;
         p.type = *i;
       } else {
-        auto s = scalar_from(t);
+        auto sc = scalar_from(t);
         ls >> p.name;
-        if (!s) { error = fmt::format("unknown property type \"{}\"", t); return false; }
-        p.type = *s;
+        if (!sc) { error = fmt::format("unknown property type \"{}\"", t); return false; }
+        p.type = *sc;
       }
       elements.back().props.push_back(p);
     }
   }
-  Body in(bytes.substr(body + 1), fmt);
+  return true;
+}
+
+// A file's first bytes (enough for any header), for the checks that read no body.
+std::string file_head(const std::string& path, uint64_t& size, std::string& error) {
+  std::error_code ec;
+  size = std::filesystem::file_size(path, ec);
+  if (ec) { error = ec.message(); return {}; }
+  std::ifstream in(path, std::ios::binary);
+  std::string head(size_t(std::min<uint64_t>(size, 64 << 10)), '\0');
+  in.read(head.data(), std::streamsize(head.size()));
+  if (!in && !in.eof()) { error = "cannot read"; return {}; }
+  return head;
+}
+
+}  // namespace
+
+bool read_ply_text(std::string_view bytes, PlyMesh& out, std::string& error) {
+  Fmt fmt = Fmt::Ascii;
+  std::vector<Element> elements;
+  size_t body = 0;
+  if (!parse_header(bytes, fmt, elements, body, error)) return false;
+  Body in(bytes.substr(body), fmt);
   for (const Element& e : elements) {
     bool vertex = e.name == "vertex", face = e.name == "face";
     // Guard the reservation: a header can claim any count; the body must hold it.
@@ -194,52 +215,26 @@ bool read_ply_text(std::string_view bytes, PlyMesh& out, std::string& error) {
 }
 
 bool ply_has_polygons(const std::string& path, bool& polygons, std::string& error) {
-  std::error_code ec;
-  const uint64_t size = std::filesystem::file_size(path, ec);
-  if (ec) { error = ec.message(); return false; }
-  {
-    std::ifstream in(path, std::ios::binary);
-    std::string head(size_t(std::min<uint64_t>(size, 64 << 10)), '\0');
-    in.read(head.data(), std::streamsize(head.size()));
-    const size_t end = head.find("end_header");
-    const size_t body = end == std::string::npos ? end : head.find('\n', end);
-    bool binary = false, sizable = body != std::string::npos;
-    uint64_t expect = sizable ? body + 1 : 0;
-    std::istringstream hdr(head.substr(0, sizable ? end : 0));
-    std::string line, element;
-    uint64_t count = 0, stride = 0;
-    auto close_element = [&] { expect += count * stride; };
-    while (sizable && std::getline(hdr, line)) {
-      std::istringstream ls(line);
-      std::string w;
-      ls >> w;
-      if (w == "format") {
-        std::string f;
-        ls >> f;
-        binary = f != "ascii";
-      } else if (w == "element") {
-        close_element();
-        ls >> element >> count;
-        stride = 0;
-      } else if (w == "property") {
-        std::string t;
-        ls >> t;
-        if (t == "list") {
-          std::string ct, it, name;
-          ls >> ct >> it >> name;
-          auto c = scalar_from(ct), i = scalar_from(it);
-          // Triangles only: each face's list is a count and 3 indices.
-          if (!c || !i || element != "face") { sizable = false; break; }
-          stride += scalar_size(*c) + 3 * scalar_size(*i);
-        } else if (auto s = scalar_from(t)) {
-          stride += scalar_size(*s);
-        } else {
-          sizable = false;
-        }
+  uint64_t size = 0;
+  const std::string head = file_head(path, size, error);
+  if (!error.empty()) return false;
+  Fmt fmt = Fmt::Ascii;
+  std::vector<Element> elements;
+  size_t body = 0;
+  std::string ignored;
+  if (parse_header(head, fmt, elements, body, ignored) && fmt != Fmt::Ascii) {
+    // Triangles only: each face's list is a count and 3 indices, every other property fixed.
+    uint64_t expect = body;
+    bool sizable = true;
+    for (const Element& e : elements) {
+      uint64_t stride = 0;
+      for (const Property& p : e.props) {
+        if (p.list && e.name != "face") sizable = false;
+        stride += p.list ? scalar_size(p.count_type) + 3 * scalar_size(p.type) : scalar_size(p.type);
       }
+      expect += e.count * stride;
     }
-    close_element();
-    if (binary && sizable && expect == size) { polygons = false; return true; }
+    if (sizable && expect == size) return (polygons = false, true);
   }
   PlyMesh m;
   if (!read_ply(path, m, error)) return false;
@@ -248,24 +243,18 @@ bool ply_has_polygons(const std::string& path, bool& polygons, std::string& erro
 }
 
 bool ply_has_normals(const std::string& path, bool& normals, std::string& error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) { error = "cannot open"; return false; }
-  std::string line, element;
+  uint64_t size = 0;
+  const std::string head = file_head(path, size, error);
+  if (!error.empty()) return false;
+  Fmt fmt = Fmt::Ascii;
+  std::vector<Element> elements;
+  size_t body = 0;
+  if (!parse_header(head, fmt, elements, body, error)) return false;
   normals = false;
-  for (int lines = 0; std::getline(in, line) && lines < 10000; ++lines) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line == "end_header") return true;
-    std::istringstream ls(line);
-    std::string w, t, name;
-    ls >> w;
-    if (w == "element") ls >> element;
-    if (w == "property" && element == "vertex") {
-      ls >> t >> name;
-      if (name == "nx") normals = true;
-    }
-  }
-  error = "no end_header";
-  return false;
+  for (const Element& e : elements)
+    if (e.name == "vertex")
+      for (const Property& p : e.props) normals = normals || p.name == "nx";
+  return true;
 }
 
 bool read_ply(const std::string& path, PlyMesh& out, std::string& error) {
