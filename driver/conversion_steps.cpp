@@ -11,6 +11,7 @@
 #include "frontend/image/image_reader.hpp"
 #include "frontend/mesh/obj_reader.hpp"
 #include "frontend/mesh/serialized_reader.hpp"
+#include "passes/plugin_walk.hpp"
 #include "passes/check_mesh_arrays.hpp"
 #include "passes/check_pbrt_params.hpp"
 #include "passes/legalize_pbrt.hpp"
@@ -176,9 +177,7 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
         if (reads.allows(p) && ply_has_normals(p.string(), normals, err) && !normals)
           sh.params.add(ParamList::make_bool("face_normals", true, sh.loc));
       };
-      for (Shape& sh : c.scene.shapes) fix(sh);
-      for (ObjectDef& o : c.scene.objects)
-        for (Shape& sh : o.shapes) fix(sh);
+      for_each_shape(c.scene, fix);
     });
     if (t == Dialect::Mitsuba06) pm.add("mitsuba-version", [t](PassContext& c) { convert_mitsuba_version(c, t); });
     check_output(t);

@@ -108,9 +108,7 @@ void give_emitters_a_surface(Scene& s, DiagnosticEngine& d) {
               "also blocks the light behind it");
     sh.material = black;
   };
-  for (Shape& sh : s.shapes) fix(sh);
-  for (ObjectDef& o : s.objects)
-    for (Shape& sh : o.shapes) fix(sh);
+  for_each_shape(s, fix);
   if (black == kNone) return;
   // Defined just before its first user (a streamed window defines it where the whole file does).
   auto uses = [&](const EntityRef& e) {

@@ -722,9 +722,7 @@ void Converter::run() {
     }
     sh.material = pbrt_default;
   };
-  for (Shape& sh : s_.shapes) default_material(sh);
-  for (ObjectDef& od : s_.objects)
-    for (Shape& sh : od.shapes) default_material(sh);
+  for_each_shape(s_, default_material);
   s_.drop_untyped_shapes();
   for (Made& m : made_) {
     // Made for a definition carried from an earlier window (streaming): printed there.

@@ -1134,9 +1134,7 @@ void Converter::unique_medium_ids() {
   };
   if (s_.render.camera) fix(s_.render.camera->medium);
   for (Light& l : s_.lights) fix(l.medium);
-  for (Shape& sh : s_.shapes) fix(sh.inside_medium), fix(sh.outside_medium);
-  for (ObjectDef& o : s_.objects)
-    for (Shape& sh : o.shapes) fix(sh.inside_medium), fix(sh.outside_medium);
+  for_each_shape(s_, [&](Shape& sh) { fix(sh.inside_medium), fix(sh.outside_medium); });
 }
 
 }  // namespace

@@ -14,6 +14,14 @@ namespace scenec {
 using PluginVisitor = std::function<void(PluginCategory, Plugin&, const Material* shape_material)>;
 void for_each_plugin(Scene& s, const PluginVisitor& visit);
 
+// Every shape of a scene: the world's, then those inside object definitions.
+template <class F>
+void for_each_shape(Scene& s, F&& visit) {
+  for (Shape& sh : s.shapes) visit(sh);
+  for (ObjectDef& o : s.objects)
+    for (Shape& sh : o.shapes) visit(sh);
+}
+
 // Every transform of a scene with the entity that holds it (camera, textures, media,
 // lights, shapes, object shapes, instances).
 using TransformVisitor = std::function<void(const Plugin& holder, AnimatedTransform&)>;
