@@ -145,16 +145,18 @@ bool parse_header(std::string_view bytes, Fmt& fmt, std::vector<Element>& elemen
   return true;
 }
 
-// A file's first bytes (enough for any header), for the checks that read no body.
-std::string file_head(const std::string& path, uint64_t& size, std::string& error) {
+// A file's header, from its first bytes (enough for any header): for the checks that read
+// no body. `size` is the file's.
+bool file_header(const std::string& path, uint64_t& size, Fmt& fmt, std::vector<Element>& elements, size_t& body,
+                 std::string& error) {
   std::error_code ec;
   size = std::filesystem::file_size(path, ec);
-  if (ec) { error = ec.message(); return {}; }
+  if (ec) return (error = ec.message(), false);
   std::ifstream in(path, std::ios::binary);
   std::string head(size_t(std::min<uint64_t>(size, 64 << 10)), '\0');
   in.read(head.data(), std::streamsize(head.size()));
-  if (!in && !in.eof()) { error = "cannot read"; return {}; }
-  return head;
+  if (!in && !in.eof()) return (error = "cannot read", false);
+  return parse_header(head, fmt, elements, body, error);
 }
 
 }  // namespace
@@ -216,13 +218,12 @@ bool read_ply_text(std::string_view bytes, PlyMesh& out, std::string& error) {
 
 bool ply_has_polygons(const std::string& path, bool& polygons, std::string& error) {
   uint64_t size = 0;
-  const std::string head = file_head(path, size, error);
-  if (!error.empty()) return false;
   Fmt fmt = Fmt::Ascii;
   std::vector<Element> elements;
   size_t body = 0;
   std::string ignored;
-  if (parse_header(head, fmt, elements, body, ignored) && fmt != Fmt::Ascii) {
+  // A header the quick check cannot use: the body is read, which reports the file's fault.
+  if (file_header(path, size, fmt, elements, body, ignored) && fmt != Fmt::Ascii) {
     // Triangles only: each face's list is a count and 3 indices, every other property fixed.
     uint64_t expect = body;
     bool sizable = true;
@@ -244,12 +245,10 @@ bool ply_has_polygons(const std::string& path, bool& polygons, std::string& erro
 
 bool ply_has_normals(const std::string& path, bool& normals, std::string& error) {
   uint64_t size = 0;
-  const std::string head = file_head(path, size, error);
-  if (!error.empty()) return false;
   Fmt fmt = Fmt::Ascii;
   std::vector<Element> elements;
   size_t body = 0;
-  if (!parse_header(head, fmt, elements, body, error)) return false;
+  if (!file_header(path, size, fmt, elements, body, error)) return false;
   normals = false;
   for (const Element& e : elements)
     if (e.name == "vertex")
