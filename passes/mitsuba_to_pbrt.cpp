@@ -76,8 +76,22 @@ void report_unused(const Plugin& p, DiagnosticEngine& d, std::string_view what) 
 // luminance (lights.cpp, scale /= SpectrumToPhotometric); Mitsuba's radiance is as given:
 // a sampled spectrum gets its luminance as the scale (a spectral area emitter came out about
 // 12 times too dark in pbrt-v4 without it). RGB is normalized alike in both.
+//
+// A single <spectrum value="v"> is an equal-energy spectrum of v: Mitsuba 3 renders it so in
+// both its RGB and spectral variants (a white emitter of 5000 comes out pink against sRGB's
+// D65 white, R:G:B about 1.2:0.95:0.91), so it is written as a flat sampled spectrum over
+// Mitsuba's range, not as rgb (v, v, v), which pbrt reads as D65.
 void light_spectrum(const Param* q, std::string name, ParamList& out) {
-  auto p = spectrum(q, std::move(name));
+  std::optional<Param> p;
+  if (q && q->type == ParamType::Spectrum && q->floats.size() == 1 && q->strings.empty()) {
+    p = *q;
+    p->name = std::move(name);
+    p->spelled_type = {};
+    const float v = q->floats[0];
+    p->floats = {360.f, v, 830.f, v};
+  } else {
+    p = spectrum(q, std::move(name));
+  }
   if (!p) return;
   if (p->type == ParamType::Spectrum && p->floats.size() >= 4 && p->strings.empty()) {
     const double y = sampled_spectrum_luminance(p->floats);

@@ -15,6 +15,7 @@
 #include "passes/photometry.hpp"
 #include "passes/plugin_edit.hpp"
 #include "passes/plugin_walk.hpp"
+#include "passes/tessellate.hpp"
 
 namespace scenec {
 namespace {
@@ -655,6 +656,18 @@ void Converter::area_light(AreaLight& a) {
 }
 
 void Converter::shape(Shape& sh) {
+  // LuxRender samples a sphere light inside the cone it subtends and loses light as the
+  // sphere gets small against its distance (rendered: -10 % at a radius of 1/100 of the
+  // distance, -34 % at 3/1000, none at 3/100); a triangle mesh light it samples by area
+  // and renders in full. So an emitting sphere is written as a mesh.
+  if (sh.type == "sphere" && sh.area_light != kNone) {
+    if (auto t = tessellate(sh.type, sh.params, sh.loc)) {
+      d_.warning(Group::Approximated, sh.loc, "sphere",
+                 fmt::format("a sphere light -> a triangle mesh ({}): LuxRender's sampling of sphere lights loses light when they are small", t->how));
+      sh.type = "trianglemesh";
+      sh.params = std::move(t->params);
+    }
+  }
   In in{sh.params};
   if (sh.type == "trianglemesh") {
     // LuxRender reads triindices (indices is its old name) and uv.

@@ -132,6 +132,25 @@ std::optional<Tessellation> tessellate(const std::string& type, const ParamList&
   }
   const double phimax = std::clamp(double(p.float_or("phimax", 360)), 0.0, 360.0) * kPi / 180;
   if (phimax <= 0) return std::nullopt;
+  if (type == "sphere") {
+    // pbrt shapes.h Sphere: phi = u phimax, theta from acos(zmin / r) to acos(zmax / r) over v.
+    const double r = p.float_or("radius", 1);
+    const double z0 = std::clamp(std::min(p.float_or("zmin", -r), p.float_or("zmax", r)) / r, -1.0, 1.0);
+    const double z1 = std::clamp(std::max(p.float_or("zmin", -r), p.float_or("zmax", r)) / r, -1.0, 1.0);
+    const double t0 = std::acos(z0), t1 = std::acos(z1);
+    if (r <= 0 || t0 == t1) return std::nullopt;
+    return grid(segments_around(phimax), 32,
+                [=](double u, double v) {
+                  double f = u * phimax, t = t0 + v * (t1 - t0);
+                  return Vec3(r * std::sin(t) * std::cos(f), r * std::sin(t) * std::sin(f), r * std::cos(t));
+                },
+                [=](double u, double v) -> std::pair<Vec3, Vec3> {
+                  double f = u * phimax, t = t0 + v * (t1 - t0), z = r * std::cos(t);
+                  double x = r * std::sin(t) * std::cos(f), y = r * std::sin(t) * std::sin(f);
+                  return {Vec3(-phimax * y, phimax * x, 0), Vec3(z * std::cos(f), z * std::sin(f), -r * std::sin(t)) * (t1 - t0)};
+                },
+                loc);
+  }
   if (type == "cone") {
     // pbrt-v3 shapes/cone.cpp: (x^2 + y^2) / r^2 = ((h - z) / h)^2, u = phi / phimax, v = z / h.
     double r = p.float_or("radius", 1), h = p.float_or("height", 1);

@@ -1,7 +1,9 @@
 // Shapes a target lacks, turned into triangle meshes in their own object space (the shape
 // keeps its transform): pbrt-v3's cone, paraboloid and hyperboloid (pbrt-v4 dropped them)
-// and heightfield, and pbrt-v4's bilinear patches for the targets without them. The triangles wind so that their geometric normal points where the
-// quadric's dp/du x dp/dv does, so ReverseOrientation and area lights keep their side.
+// and heightfield, pbrt-v4's bilinear patches for the targets without them, and spheres
+// where a target renders a sphere badly (LuxRender's sphere lights). The triangles wind so
+// that their geometric normal points where the quadric's dp/du x dp/dv does, so
+// ReverseOrientation and area lights keep their side.
 #pragma once
 #include <optional>
 #include <string>

@@ -80,7 +80,35 @@ TEST_CASE("heightfield becomes pbrt-v3's own triangles") {
   ParamList bad;
   bad.add(ParamList::make_int("nu", {3}));
   CHECK_FALSE(tessellate("heightfield", bad, {}));
-  CHECK_FALSE(tessellate("sphere", bad, {}));
+  CHECK_FALSE(tessellate("nurbs", bad, {}));
+}
+
+TEST_CASE("sphere: on the surface, facing outwards; zmin and zmax cut it as pbrt's do") {
+  ParamList p;
+  p.add(ParamList::make_float("radius", {0.5}));
+  auto t = tessellate("sphere", p, {});
+  REQUIRE(t);
+  check_orientation(*t);
+  const auto& P = t->params.find("P")->floats;
+  const auto& N = t->params.find("N")->floats;
+  double zlo = 1, zhi = -1;
+  for (size_t i = 0; i < P.size(); i += 3) {
+    const Vec3 q(P[i], P[i + 1], P[i + 2]);
+    CHECK(q.norm() == doctest::Approx(0.5).epsilon(1e-5));
+    CHECK(Vec3(N[i], N[i + 1], N[i + 2]).dot(q) > 0.49);  // outwards, as pbrt's sphere
+    zlo = std::min(zlo, q.z()), zhi = std::max(zhi, q.z());
+  }
+  CHECK(zlo == doctest::Approx(-0.5));
+  CHECK(zhi == doctest::Approx(0.5));
+  ParamList cap = p;
+  cap.add(ParamList::make_float("zmin", {0.25}));
+  auto c = tessellate("sphere", cap, {});
+  REQUIRE(c);
+  check_orientation(*c);
+  for (size_t i = 2; i < c->params.find("P")->floats.size(); i += 3) CHECK(c->params.find("P")->floats[i] >= 0.25 - 1e-6);
+  ParamList none;
+  none.add(ParamList::make_float("radius", {0}));
+  CHECK_FALSE(tessellate("sphere", none, {}));
 }
 
 TEST_CASE("pbrt-v4 bilinear patches: a parallelogram is its two triangles (same winding and uv), a curved one a grid") {
