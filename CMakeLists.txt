@@ -130,6 +130,7 @@ add_library(scenec_passes STATIC
   passes/inline_ply_meshes.cpp
   passes/inline_spectrum_files.cpp
   passes/v3_mix_amount.cpp
+  passes/v3_spectra_as_rgb.cpp
   passes/gray_spectrum_textures.cpp
   passes/pbrt_to_mitsuba.cpp
   passes/plan_mitsuba_meshes.cpp

@@ -31,6 +31,7 @@
 #include "passes/plan_mitsuba_meshes.hpp"
 #include "passes/pbrt_to_mitsuba.hpp"
 #include "passes/plan_ply_meshes.hpp"
+#include "passes/v3_spectra_as_rgb.hpp"
 
 namespace scenec {
 namespace fs = std::filesystem;
@@ -100,6 +101,9 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
       });
     });
   }
+  // pbrt-v3 renders every sampled spectrum as its RGB: the other targets get that colour.
+  if (o.to && per_window && source == Dialect::PbrtV3 && o.to != Format::PbrtV3)
+    pm.add("v3-spectra-as-rgb", [](PassContext& c) { v3_spectra_as_rgb(c.scene, c.diags); });
   // LuxRender to another format: first in pbrt-v3's vocabulary (LuxRender grew out of
   // pbrt), then on as a pbrt-v3 scene.
   if (source == Dialect::Lux && o.to && o.to != Format::Lux) {

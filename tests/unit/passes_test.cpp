@@ -12,6 +12,7 @@
 #include "passes/photometry.hpp"
 #include "passes/roughness.hpp"
 #include "passes/sun_position.hpp"
+#include "passes/v3_spectra_as_rgb.hpp"
 #include "tests/support/test_support.hpp"
 
 using namespace scenec;
@@ -276,4 +277,28 @@ TEST_CASE("spectrum files are inlined for conversions; an unreadable one is repo
   CHECK(s.lights[1].params.find("I")->strings == std::vector<std::string>{"missing.spd"});
   CHECK(s.materials[0].params.find("eta")->strings == std::vector<std::string>{"metal-Cu-eta"});  // a named spectrum, not a file
   CHECK(p->diagnostics().find("spectrum file \"missing.spd\" cannot be read (cannot open)") != std::string::npos);
+}
+
+TEST_CASE("pbrt-v3's spectra as the colours it renders: a flat 0.5 is pinkish, an albedo above 1 stays a spectrum") {
+  auto p = test::parse_pbrt("WorldBegin\nLightSource \"point\" \"spectrum I\" [ 360 2 830 2 ]\n"
+                            "Material \"matte\" \"spectrum Kd\" [ 400 0.5 700 0.5 ]\nShape \"sphere\"\n"
+                            "Material \"matte\" \"spectrum Kd\" [ 400 1 700 1 ]\nShape \"sphere\"\n"
+                            "Material \"metal\" \"spectrum eta\" [ 400 1.5 700 1.5 ]\nShape \"sphere\"\n",
+                            "s.pbrt", Dialect::PbrtV3);
+  REQUIRE(p->ok);
+  v3_spectra_as_rgb(p->scene, p->diags);
+  const Param* I = p->scene.lights[0].params.find("I");
+  REQUIRE(I);
+  CHECK(I->type == ParamType::Rgb);
+  // Equal energy against sRGB's D65 white: red above green above blue, luminance kept.
+  CHECK(I->floats[0] > I->floats[1]);
+  CHECK(I->floats[1] > I->floats[2]);
+  CHECK(0.2126 * I->floats[0] + 0.7152 * I->floats[1] + 0.0722 * I->floats[2] == doctest::Approx(2).epsilon(5e-3));
+  const Param* kd = p->scene.materials[0].params.find("Kd");
+  CHECK(kd->type == ParamType::Rgb);
+  CHECK(kd->floats[0] == doctest::Approx(0.5 * I->floats[0] / 2).epsilon(1e-4));
+  const Param* white = p->scene.materials[1].params.find("Kd");
+  CHECK(white->type == ParamType::Spectrum);  // (1.2, 0.95, 0.91): no target takes it as an albedo
+  CHECK(p->diags.warning_count() == 1);
+  CHECK(p->scene.materials[2].params.find("eta")->type == ParamType::Rgb);  // not an albedo: 1.8 in red is fine
 }
