@@ -73,6 +73,7 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
     no.per_file_folders = mitsuba_in;
     pm.add("note-referenced-files", [no](PassContext& c) { note_referenced_files(c, no); });
   }
+  if (per_window) pm.add("note-input-dialect", [input_dialect](PassContext& c) { c.scene.read_from = input_dialect; });
   // How the source renderer reads its environment maps, before any pass renames them.
   if (o.to && !o.emit_ir && per_window) pm.add("mark-environment-maps", mark_environment_maps);
   // Inline meshes a renderer would reject (indices out of range...): errors, before anything.

@@ -149,6 +149,9 @@ struct RenderOptions {
 
 struct Scene {
   Dialect dialect = Dialect::PbrtV4;
+  // The dialect the input was written in; `dialect` follows the conversion's steps. For
+  // the passes whose mapping depends on the source renderer's behaviour, not on the words.
+  Dialect read_from = Dialect::PbrtV4;
   RenderOptions render;
   std::vector<Texture> textures;
   std::vector<Material> materials;

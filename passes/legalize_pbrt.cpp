@@ -15,6 +15,11 @@ void legalize_pbrt(PassContext& ctx) {
     // pbrt-v4 makes every named spectrum texture as a reflectance too, and refuses an RGB
     // value above 1 there ("RGB parameter ... used as an albedo has > 1 component").
     for (Texture& t : ctx.scene.textures) {
+      if (t.type == "checkerboard" && t.params.find("aamode")) {  // "none", kept by the upgrade
+        ctx.diags.warning(Group::Approximated, t.params.find("aamode")->loc, "aamode",
+                          "a point-sampled checkerboard (aamode \"none\"): pbrt-v4 always filters it over each pixel");
+        t.params.erase("aamode");
+      }
       if (t.cls != Texture::Class::Spectrum || t.type.empty()) continue;
       for (Param& q : t.params.items())
         if (q.type == ParamType::Rgb && std::any_of(q.floats.begin(), q.floats.end(), [](float v) { return v > 1; })) {

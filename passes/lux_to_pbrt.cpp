@@ -12,6 +12,7 @@
 #include "passes/lux_distant.hpp"
 #include "passes/lux_image_v.hpp"
 #include "passes/param_reader.hpp"
+#include "passes/photometry.hpp"
 #include "passes/plugin_edit.hpp"
 #include "passes/plugin_walk.hpp"
 
@@ -62,6 +63,7 @@ void report_unused(const Plugin& p, DiagnosticEngine& d, std::string_view what) 
 
 // The CIE Y of a linear sRGB colour (Rec. 709 primaries, D65): LuxRender's luminance of L.
 double luminance(const Param* p) {
+  if (p && p->type == ParamType::Blackbody && p->floats.size() == 2) return p->floats[1] * normalized_blackbody_luminance(p->floats[0]);
   if (!p || p->floats.size() < 3) return 1;
   return 0.212671 * p->floats[0] + 0.715160 * p->floats[1] + 0.072169 * p->floats[2];
 }
@@ -73,11 +75,21 @@ class Converter {
 
  private:
   // A light's L given by a texture (LuxRender allows it; pbrt's lights take spectra): a
-  // constant texture's value, else nothing (white), reported.
+  // constant texture's value; a blackbody texture as pbrt-v3's blackbody (normalized to a
+  // peak of 1) scaled to LuxRender's luminance of it (photometry.hpp: LuxRender renders it
+  // in lumens, its peak taken within 380-720 nm); else nothing (white), reported.
   std::optional<Param> light_spectrum(const Param* L, const Plugin& light) {
     if (!L) return std::nullopt;
     if (L->type != ParamType::Texture || L->strings.empty()) return *L;
     const uint32_t t = s_.find_texture(L->strings[0]);
+    if (auto bb = blackbody_.find(L->strings[0]); bb != blackbody_.end()) {
+      const double T = bb->second;
+      const double v3 = normalized_blackbody_luminance(T);
+      if (v3 > 0) {
+        Param b = ParamList::make_typed(ParamType::Blackbody, L->name, {float(T), float(lux_blackbody_luminance(T) / v3)}, L->loc);
+        return b;
+      }
+    }
     if (t != kNone && s_.textures[t].type == "constant")
       if (const Param* v = s_.textures[t].params.find("value"); v && !v->floats.empty()) {
         Param c = *v;
@@ -95,6 +107,17 @@ class Converter {
   // scan of the whole file when it comes in windows).
   const Glass2Indices* glass2_ = nullptr;
   Glass2Indices own_glass2_;
+  // The temperatures of the blackbody textures, by name, as read: lights take them.
+  std::map<std::string, double> blackbody_;
+  // Whether a material or a texture reads texture `name` (else only lights do, if anything).
+  bool read_by_materials(const std::string& name) const {
+    auto reads = [&](const Plugin& p) {
+      for (const Param& q : p.params.items())
+        if (q.type == ParamType::Texture && !q.strings.empty() && q.strings[0] == name) return true;
+      return false;
+    };
+    return std::any_of(s_.materials.begin(), s_.materials.end(), reads) || std::any_of(s_.textures.begin(), s_.textures.end(), reads);
+  }
   uint32_t current_ = 0;  // the material being converted
   std::vector<uint32_t> mix_amounts_;  // mix materials, whose float amount pbrt-v3 reads as a spectrum
   // A parameter that is 0, or names a constant float texture of 0.
@@ -333,17 +356,21 @@ void Converter::texture(Texture& t) {
     if (t.cls != Texture::Class::Float)
       d_.warning(Group::Invalid, t.loc, "checkerboard", "LuxRender's checkerboard is a float texture; read as pbrt's colour one");
     in.consume({"tex1", "tex2", "dimension"});
-    if (auto aa = in.str({"aamode"}); aa && *aa != "none")
-      d_.note(Group::Approximated, t.loc, "aamode", "checkerboard aamode: LuxRender computes none (its code ignores it); pbrt's default");
+    // LuxRender point-samples its checkerboard whatever aamode says (its code ignores it):
+    // pbrt-v3's aamode "none" (pbrt-v4 has no such choice; the upgrade reports it).
+    if (Param* aa = t.params.find("aamode")) aa->strings = {"none"};
+    else if (in.num({"dimension"}).value_or(2) == 2) t.params.add(ParamList::make_string("aamode", {"none"}, t.loc));
     in.consume({"aamode"});
-    std::erase_if(t.params.items(), [](const Param& q) { return q.name == "aamode"; });
   } else if (t.type == "constant" || t.type == "scale" || t.type == "mix" || t.type == "bilerp" || t.type == "dots" ||
              t.type == "fbm" || t.type == "wrinkled" || t.type == "windy" || t.type == "marble" || t.type == "uv") {
     // pbrt-v1's textures, kept by both renderers with the same parameters.
     in.consume_all();
   } else {
-    d_.warning(Group::Unsupported, t.loc, t.type,
-               fmt::format("texture \"{}\" has no pbrt equivalent: the constant 0.5 is used", t.type));
+    // A blackbody only lights read: they take its spectrum (light_spectrum); the texture
+    // itself is left a constant nothing reads.
+    if (t.type != "blackbody" || read_by_materials(t.name))
+      d_.warning(Group::Unsupported, t.loc, t.type,
+                 fmt::format("texture \"{}\" has no pbrt equivalent: the constant 0.5 is used", t.type));
     t.type = "constant";
     t.params = ParamList();
     t.params.add(t.cls == Texture::Class::Float ? ParamList::make_float("value", {0.5f}, t.loc)
@@ -899,6 +926,8 @@ void Converter::run() {
   filter();
   sampler();
   integrator();
+  for (const Texture& t : s_.textures)
+    if (t.type == "blackbody") blackbody_[t.name] = t.params.float_or("temperature", 6500);
   for (Texture& t : s_.textures) texture(t);
   colour_checkers(s_);
   for (current_ = 0; current_ < s_.materials.size(); ++current_) material(s_.materials[current_]);

@@ -88,9 +88,27 @@ class Converter {
   // (683 x 106.856895 = 72,983): the values are divided by that. Reflectances are ratios and
   // render alike either way.
   void spectra_to_textures(Plugin& p, EntityRef before, bool colour_only = false, bool illuminant = false) {
-    constexpr float kLuxIlluminantScale = 683.0f * 106.856895f;
     std::vector<std::string> dropped;
+    illuminant_gain_ = 1;
     for (Param& q : p.params.items()) {
+      if (q.type == ParamType::Blackbody && illuminant && !colour_only && !q.floats.empty() && q.floats[0] > 0) {
+        // LuxRender's blackbody texture, whose luminance as a light differs from pbrt-v3's
+        // normalized blackbody (photometry.hpp): the light's gain makes up the difference.
+        const double T = q.floats[0], s = q.floats.size() > 1 ? q.floats[1] : 1;
+        Texture t;
+        t.type = "blackbody";
+        t.cls = Texture::Class::Spectrum;
+        t.loc = q.loc;
+        const std::string owner = !p_name(p).empty() ? p_name(p)
+                                  : q.loc.valid()    ? fmt::format("{}_{}", q.loc.file, q.loc.offset)
+                                                     : fmt::format("{}", before.index);
+        t.name = unique_texture_name(fmt::format("{}-{}-blackbody", owner, q.name));
+        t.params.add(ParamList::make_float("temperature", {float(T)}, q.loc));
+        illuminant_gain_ *= float(s * normalized_blackbody_luminance(T) / lux_blackbody_luminance(T));
+        q = ParamList::make_texture(q.name, t.name, q.loc);
+        made_.push_back({std::move(t), before});
+        continue;
+      }
       if (q.type != ParamType::Spectrum) continue;
       if (q.floats.size() < 2 || q.floats.size() % 2 != 0 || !q.strings.empty()) {
         d_.warning(Group::Unsupported, q.loc, q.name,
@@ -122,7 +140,7 @@ class Converter {
       std::vector<float> wl, v;
       for (size_t i = 0; i + 1 < q.floats.size(); i += 2) {
         wl.push_back(q.floats[i]);
-        v.push_back(illuminant ? q.floats[i + 1] / kLuxIlluminantScale : q.floats[i + 1]);
+        v.push_back(illuminant ? float(q.floats[i + 1] / kLuxIlluminantScale) : q.floats[i + 1]);
       }
       t.params.add(ParamList::make_float("wavelengths", std::move(wl), q.loc));
       t.params.add(ParamList::make_float("data", std::move(v), q.loc));
@@ -139,6 +157,16 @@ class Converter {
       if (&t == &p) return t.name;
     return {};
   }
+  // pbrt's 2D checkerboard is box-filtered over the pixel's footprint (pbrt-v3's aamode
+  // "closedform", the default; pbrt-v4 always); LuxRender's is point-sampled (its code
+  // ignores aamode): at a few pixels per check the edges differ (rendered: 2x the noise).
+  void filtered_checks(const Texture& t, const In& in) {
+    if (s_.read_from != Dialect::PbrtV3 && s_.read_from != Dialect::PbrtV4) return;  // point-sampled in the source too
+    if (in.num({"dimension"}).value_or(2) != 2 || in.str({"aamode"}).value_or("closedform") == "none") return;
+    d_.warning(Group::Approximated, t.loc, "aamode",
+               "checkerboard: pbrt filters it over each pixel (aamode closedform), LuxRender point-samples it (the edges alias)");
+  }
+  float illuminant_gain_ = 1;  // what the last spectra_to_textures asks of its light's gain
   std::string unique_texture_name(const std::string& base) {
     std::string n = base;
     for (int i = 2; std::any_of(s_.textures.begin(), s_.textures.end(), [&](const Texture& t) { return t.name == n; }) ||
@@ -349,6 +377,7 @@ void Converter::texture(Texture& t) {
     // LuxRender's checkerboard is float only: a float checker (1 in tex1's cells, 0 in
     // tex2's) driving a colour mix from tex2 to tex1 (DESIGN.md §3).
     auto one = renamed(in.get({"tex1"}), "tex1"), zero = renamed(in.get({"tex2"}), "tex2");
+    filtered_checks(t, in);
     in.consume({"dimension", "aamode"});
     report_unused(t, d_, "texture");
     float_pattern_mix(t, one, zero, "tex1", "tex2", "_checks");
@@ -365,6 +394,7 @@ void Converter::texture(Texture& t) {
     return;
   } else if (t.type == "checkerboard" || t.type == "constant" || t.type == "scale" || t.type == "mix" || t.type == "bilerp" ||
              t.type == "fbm" || t.type == "wrinkled" || t.type == "windy" || t.type == "marble" || t.type == "uv") {
+    if (t.type == "checkerboard") filtered_checks(t, in);
     in.consume_all();  // pbrt-v1's textures, the same in LuxRender
     return;
   } else {
@@ -625,8 +655,8 @@ void Converter::light(Light& l) {
     return;
   }
   in.consume({"scale"});
-  if (sc.gain * distant_gain * film_gain_ != 1)
-    out.add(ParamList::make_float("gain", {sc.gain * distant_gain * film_gain_}, l.loc));
+  const float gain = sc.gain * distant_gain * film_gain_ * illuminant_gain_;
+  if (gain != 1) out.add(ParamList::make_float("gain", {gain}, l.loc));
   report_unused(l, d_, "light");
   l.type = t;
   l.params = std::move(out);
@@ -644,7 +674,7 @@ void Converter::area_light(AreaLight& a) {
   ParamList out;
   const Scale sc = scale_of(in.get({"scale"}));
   out.add(tinted(renamed(in.get({"L"}), "L").value_or(ParamList::make_typed(ParamType::Rgb, "L", {1, 1, 1}, a.loc)), sc));
-  if (sc.gain * film_gain_ != 1) out.add(ParamList::make_float("gain", {sc.gain * film_gain_}, a.loc));
+  if (sc.gain * film_gain_ * illuminant_gain_ != 1) out.add(ParamList::make_float("gain", {sc.gain * film_gain_ * illuminant_gain_}, a.loc));
   // Without it LuxRender renormalizes every area light to 100 W x 17 lm/W (DESIGN.md §3).
   out.add(ParamList::make_float("power", {0}, a.loc));
   if (in.flag({"twosided"}).value_or(false))

@@ -263,7 +263,10 @@ void upgrade_texture(Texture& t, DiagnosticEngine& d) {
     t.params.add(t.cls == Texture::Class::Float ? ParamList::make_float("value", {0.5f})
                                                 : ParamList::make_typed(ParamType::Rgb, "value", {0.5f, 0.5f, 0.5f}));
   } else if (t.type == "checkerboard") {
-    e.drop("aamode", std::nullopt, "pbrt-v4 checkerboard always filters");
+    // pbrt-v4 box-filters a 2D checkerboard over each pixel, as pbrt-v3's default "closedform".
+    // "none" (point-sampled, as LuxRender and Mitsuba sample theirs) is kept for the
+    // targets that point-sample; legalize-pbrt reports it for a pbrt-v4 output.
+    if (const Param* aa = e.get("aamode"); !aa || aa->strings.empty() || aa->strings[0] != "none") e.params().erase("aamode");
   }
 }
 

@@ -1,5 +1,6 @@
 #include "passes/photometry.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace scenec {
@@ -86,6 +87,21 @@ double normalized_blackbody_luminance(double kelvin) {
   const double peak_nm = 2.8977721e-3 / kelvin * 1e9;  // Wien's displacement law, as pbrt-v3
   const double peak = planck(peak_nm, kelvin);
   return luminance([&](double nm) { return planck(nm, kelvin) / peak; });
+}
+
+double lux_blackbody_luminance(double kelvin) {
+  if (!(kelvin > 0)) return 0;
+  // LuxRender's BlackbodySPD spans 380-720 nm, normalized to its largest value there: at the
+  // Wien peak when it falls inside, else at the nearer end.
+  const double peak_nm = std::clamp(2.8977721e-3 / kelvin * 1e9, 380.0, 720.0);
+  const double peak = planck(peak_nm, kelvin);
+  double num = 0, den = 0;
+  for (int nm = 360; nm <= 830; ++nm) {
+    const double y = cie_y_bar(nm);
+    if (nm >= 380 && nm <= 720) num += planck(nm, kelvin) / peak * y;
+    den += y;
+  }
+  return kLuxIlluminantScale * num / den;
 }
 
 double sampled_spectrum_luminance(const std::vector<float>& pairs) {

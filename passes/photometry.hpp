@@ -36,6 +36,15 @@ double cie_y_bar(double nm);
 std::array<double, 3> blackbody_rgb(double kelvin);
 // Luminance (relative to an RGB (1,1,1) light) of pbrt-v3's BlackbodyNormalized(T).
 double normalized_blackbody_luminance(double kelvin);
+// LuxRender renders a light's spectrum in lumens: a spectrum of constant 1 is 683 lm/W
+// times the integral of CIE y-bar (106.857) brighter than an RGB light of (1, 1, 1)
+// (rendered: 72,918 times).
+constexpr double kLuxLumensPerWatt = 683.0;
+constexpr double kLuxIlluminantScale = kLuxLumensPerWatt * 106.856895;
+// Luminance (relative to an RGB (1,1,1) light) of LuxRender's "blackbody" texture as a
+// light's L: its BlackbodySPD (380-720 nm, divided by its largest value there) in lumens.
+// Rendered: a 6500 K point light 64,584 times as bright as an RGB (1, 1, 1) one.
+double lux_blackbody_luminance(double kelvin);
 // Luminance of a sampled spectrum given as wavelength/value pairs (linear in between,
 // constant beyond the ends, as pbrt's piecewise-linear spectra).
 double sampled_spectrum_luminance(const std::vector<float>& pairs);

@@ -302,3 +302,14 @@ TEST_CASE("pbrt-v3's spectra as the colours it renders: a flat 0.5 is pinkish, a
   CHECK(p->diags.warning_count() == 1);
   CHECK(p->scene.materials[2].params.find("eta")->type == ParamType::Rgb);  // not an albedo: 1.8 in red is fine
 }
+
+TEST_CASE("LuxRender's blackbody light in lumens: as rendered, 64,584 times an RGB (1, 1, 1) light at 6500 K") {
+  // Measured with luxconsole: a 6500 K blackbody point light against "color L" [1 1 1].
+  CHECK(lux_blackbody_luminance(6500) == doctest::Approx(64584).epsilon(0.01));
+  // Below about 4025 K the Wien peak lies past 720 nm: LuxRender divides by its value at 720
+  // nm, pbrt-v3 by the true peak, so LuxRender's is the brighter relative to pbrt-v3's.
+  const double hot = lux_blackbody_luminance(6500) / normalized_blackbody_luminance(6500);
+  const double cool = lux_blackbody_luminance(3000) / normalized_blackbody_luminance(3000);
+  CHECK(hot == doctest::Approx(kLuxIlluminantScale).epsilon(0.01));
+  CHECK(cool > 1.2 * hot);
+}
