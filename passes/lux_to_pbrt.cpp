@@ -129,6 +129,16 @@ class Converter {
     const Param* v = s_.textures[t].params.find("value");
     return v && v->type == ParamType::Float && !v->floats.empty() && v->floats[0] == 0;
   }
+  // A float parameter's value, given as a number or as a constant float texture.
+  std::optional<double> constant_number(const Param* p) const {
+    if (!p) return std::nullopt;
+    if (p->type != ParamType::Texture) return p->floats.empty() ? std::nullopt : std::optional<double>(p->floats[0]);
+    if (p->strings.empty()) return std::nullopt;
+    const uint32_t t = s_.find_texture(p->strings[0]);
+    if (t == kNone || s_.textures[t].type != "constant") return std::nullopt;
+    const Param* v = s_.textures[t].params.find("value");
+    return v && !v->floats.empty() ? std::optional<double>(v->floats[0]) : std::nullopt;
+  }
   int halt_spp_ = 0;      // the film's haltspp: LuxRender's sample count (0: none given)
   void report_glass2_conflicts();
   void camera();
@@ -592,7 +602,11 @@ void Converter::material(Material& m) {
   } else if (t == "glass" || t == "glass2" || t == "roughglass") {
     keep("Kr", "Kr", {1, 1, 1});
     keep("Kt", "Kt", {1, 1, 1});
-    double index = in.num({"index"}).value_or(1.5);
+    // LuxRender's index, cauchyb and film take float textures: constant ones are their value.
+    const Param* ip = in.get({"index"});
+    double index = constant_number(ip).value_or(1.5);
+    if (ip && !constant_number(ip) && t != "glass2")
+      d_.warning(Group::Approximated, ip->loc, "index", "an index of refraction from a texture that is not constant -> 1.5");
     if (t == "glass2") {
       auto it = glass2_->find(glass2_key(m));
       index = it != glass2_->end() ? it->second.index : 1.5;
@@ -602,12 +616,12 @@ void Converter::material(Material& m) {
     }
     out.add(ParamList::make_float("index", {float(index)}, m.loc));
     if (t == "roughglass") roughness(0.001);
-    if (in.num({"cauchyb"}).value_or(0) != 0 || in.flag({"dispersion"}).value_or(false))
+    if (const Param* cb = in.get({"cauchyb"}); (cb && constant_number(cb).value_or(1) != 0) || in.flag({"dispersion"}).value_or(false))
       d_.warning(Group::Approximated, m.loc, "cauchyb", "dispersion (cauchyb) -> a constant index (pbrt-v3's glass has none)");
     if (in.flag({"architectural"}).value_or(false))
       d_.warning(Group::Approximated, m.loc, "architectural",
                  "architectural (thin) glass -> refracting glass (pbrt-v3 has no thin dielectric; pbrt-v4's thindielectric is one)");
-    if (in.num({"film"}).value_or(0) > 0) d_.warning(Group::Unsupported, m.loc, "film", "thin-film interference: dropped");
+    if (constant_number(in.get({"film"})).value_or(in.get({"film"}) ? 1 : 0) > 0) d_.warning(Group::Unsupported, m.loc, "film", "thin-film interference: dropped");
     in.consume({"cauchyb", "dispersion", "architectural", "film", "filmindex", "index"});
     t = "glass";
   } else if (t == "metal") {
@@ -629,7 +643,7 @@ void Converter::material(Material& m) {
     in.consume({"name", "filename", "filename_data"});
   } else if (t == "mirror") {
     keep("Kr", "Kr", {1, 1, 1});
-    if (in.num({"film"}).value_or(0) > 0) d_.warning(Group::Unsupported, m.loc, "film", "thin-film interference: dropped");
+    if (constant_number(in.get({"film"})).value_or(in.get({"film"}) ? 1 : 0) > 0) d_.warning(Group::Unsupported, m.loc, "film", "thin-film interference: dropped");
     in.consume({"film", "filmindex"});
   } else if (t == "mix") {
     // LuxRender weighs namedmaterial2 by amount, pbrt-v3 namedmaterial1: swap them.

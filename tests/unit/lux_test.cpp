@@ -17,6 +17,7 @@
 #include "passes/mitsuba_version.hpp"
 #include "passes/pbrt_pipeline.hpp"
 #include "passes/pbrt_to_mitsuba.hpp"
+#include "passes/photometry.hpp"
 #include "passes/plan_ply_meshes.hpp"
 #include "tests/support/test_support.hpp"
 
@@ -587,4 +588,24 @@ TEST_CASE("loopsubdiv levels: pbrt's 3 by default, LuxRender's nsubdivlevels 0 b
     CHECK(sh.params.has("indices"));
     if (levels > 0) CHECK(sh.params.get_int("levels") == levels);
   }
+}
+
+TEST_CASE("LuxRender -> pbrt: glass index and cauchyb given as constant float textures; a blackbody light in lumens") {
+  auto l = lux_as_pbrt(R"(WorldBegin
+Texture "n" "float" "constant" "float value" [1.33]
+Texture "b" "float" "constant" "float value" [0.05]
+Texture "hot" "color" "blackbody" "float temperature" [6500]
+LightSource "point" "texture L" ["hot"] "float gain" [2]
+Material "glass" "texture index" "n" "texture cauchyb" "b"
+Shape "sphere"
+)");
+  REQUIRE(l->scene.materials.size() == 1);
+  CHECK(l->scene.materials[0].params.float_or("index", 0) == doctest::Approx(1.33));
+  CHECK(l->diags.render_text(l->sm).find("dispersion (cauchyb)") != std::string::npos);
+  const Param* I = l->scene.lights[0].params.find("I");
+  REQUIRE(I);
+  CHECK(I->type == ParamType::Blackbody);
+  // pbrt-v3's normalized blackbody times this scale has LuxRender's luminance of it.
+  CHECK(I->floats[1] * normalized_blackbody_luminance(6500) == doctest::Approx(lux_blackbody_luminance(6500)).epsilon(1e-4));
+  CHECK(l->diags.render_text(l->sm).find("has no pbrt equivalent") == std::string::npos);  // the texture is not reported
 }
