@@ -102,11 +102,14 @@ class Converter {
         const std::string owner = !p_name(p).empty() ? p_name(p)
                                   : q.loc.valid()    ? fmt::format("{}_{}", q.loc.file, q.loc.offset)
                                                      : fmt::format("{}", before.index);
-        t.name = unique_texture_name(fmt::format("{}-{}-blackbody", owner, q.name));
+        // A light carried into a later window of a streamed conversion was written, with its
+        // texture, in an earlier one: the same name, and no second texture.
+        const std::string base = fmt::format("{}-{}-blackbody", owner, q.name);
+        t.name = p.carried ? base : unique_texture_name(base);
         t.params.add(ParamList::make_float("temperature", {float(T)}, q.loc));
         illuminant_gain_ *= float(s * normalized_blackbody_luminance(T) / lux_blackbody_luminance(T));
         q = ParamList::make_texture(q.name, t.name, q.loc);
-        made_.push_back({std::move(t), before});
+        if (!p.carried) made_.push_back({std::move(t), before});
         continue;
       }
       if (q.type != ParamType::Spectrum) continue;
@@ -136,7 +139,10 @@ class Converter {
       const std::string owner = !p_name(p).empty() ? p_name(p)
                                 : q.loc.valid()    ? fmt::format("{}_{}", q.loc.file, q.loc.offset)
                                                    : fmt::format("{}", before.index);
-      t.name = unique_texture_name(fmt::format("{}-{}-spectrum", owner, q.name));
+      // A light carried into a later window of a streamed conversion was written, with its
+        // texture, in an earlier one: the same name, and no second texture.
+        const std::string base = fmt::format("{}-{}-spectrum", owner, q.name);
+        t.name = p.carried ? base : unique_texture_name(base);
       std::vector<float> wl, v;
       for (size_t i = 0; i + 1 < q.floats.size(); i += 2) {
         wl.push_back(q.floats[i]);
@@ -145,7 +151,7 @@ class Converter {
       t.params.add(ParamList::make_float("wavelengths", std::move(wl), q.loc));
       t.params.add(ParamList::make_float("data", std::move(v), q.loc));
       q = ParamList::make_texture(q.name, t.name, q.loc);
-      made_.push_back({std::move(t), before});
+      if (!p.carried) made_.push_back({std::move(t), before});
     }
     for (const std::string& n : dropped) p.params.erase(n);
   }
