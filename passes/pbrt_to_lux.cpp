@@ -95,17 +95,7 @@ class Converter {
         // LuxRender's blackbody texture, whose luminance as a light differs from pbrt-v3's
         // normalized blackbody (photometry.hpp): the light's gain makes up the difference.
         const double T = q.floats[0], s = q.floats.size() > 1 ? q.floats[1] : 1;
-        Texture t;
-        t.type = "blackbody";
-        t.cls = Texture::Class::Spectrum;
-        t.loc = q.loc;
-        const std::string owner = !p_name(p).empty() ? p_name(p)
-                                  : q.loc.valid()    ? fmt::format("{}_{}", q.loc.file, q.loc.offset)
-                                                     : fmt::format("{}", before.index);
-        // A light carried into a later window of a streamed conversion was written, with its
-        // texture, in an earlier one: the same name, and no second texture.
-        const std::string base = fmt::format("{}-{}-blackbody", owner, q.name);
-        t.name = p.carried ? base : unique_texture_name(base);
+        Texture t = texture_for(p, q, before, "blackbody");
         t.params.add(ParamList::make_float("temperature", {float(T)}, q.loc));
         illuminant_gain_ *= float(s * normalized_blackbody_luminance(T) / lux_blackbody_luminance(T));
         q = ParamList::make_texture(q.name, t.name, q.loc);
@@ -130,19 +120,7 @@ class Converter {
         q = ParamList::make_typed(ParamType::Rgb, q.name, {float(c[0]), float(c[1]), float(c[2])}, q.loc);
         continue;
       }
-      Texture t;
-      t.type = "irregulardata";
-      t.cls = Texture::Class::Spectrum;
-      t.loc = q.loc;
-      // Named after the entity, or its place in the file: streamed, an entity has another
-      // index in each window.
-      const std::string owner = !p_name(p).empty() ? p_name(p)
-                                : q.loc.valid()    ? fmt::format("{}_{}", q.loc.file, q.loc.offset)
-                                                   : fmt::format("{}", before.index);
-      // A light carried into a later window of a streamed conversion was written, with its
-        // texture, in an earlier one: the same name, and no second texture.
-        const std::string base = fmt::format("{}-{}-spectrum", owner, q.name);
-        t.name = p.carried ? base : unique_texture_name(base);
+      Texture t = texture_for(p, q, before, "irregulardata");
       std::vector<float> wl, v;
       for (size_t i = 0; i + 1 < q.floats.size(); i += 2) {
         wl.push_back(q.floats[i]);
@@ -173,6 +151,22 @@ class Converter {
                "checkerboard: pbrt filters it over each pixel (aamode closedform), LuxRender point-samples it (the edges alias)");
   }
   float illuminant_gain_ = 1;  // what the last spectra_to_textures asks of its light's gain
+  // The texture of type `type` that parameter `q` of `p` becomes. Named after the entity, or
+  // its place in the file: streamed, an entity has another index in each window. An entity
+  // carried into a later window was written, with its texture, in an earlier one: the same
+  // name (the caller makes no second texture).
+  Texture texture_for(const Plugin& p, const Param& q, EntityRef before, const char* type) {
+    Texture t;
+    t.type = type;
+    t.cls = Texture::Class::Spectrum;
+    t.loc = q.loc;
+    const std::string owner = !p_name(p).empty() ? p_name(p)
+                              : q.loc.valid()    ? fmt::format("{}_{}", q.loc.file, q.loc.offset)
+                                                 : fmt::format("{}", before.index);
+    const std::string base = fmt::format("{}-{}-{}", owner, q.name, std::string_view(type) == "blackbody" ? "blackbody" : "spectrum");
+    t.name = p.carried ? base : unique_texture_name(base);
+    return t;
+  }
   std::string unique_texture_name(const std::string& base) {
     std::string n = base;
     for (int i = 2; std::any_of(s_.textures.begin(), s_.textures.end(), [&](const Texture& t) { return t.name == n; }) ||
