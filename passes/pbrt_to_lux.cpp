@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -61,6 +62,7 @@ class Converter {
   void light(Light& l);
   void area_light(AreaLight& a);
   void shape(Shape& sh);
+  void enclose_camera_medium();
   // A colour in `p` times the coloured part of a scale (a texture stays as it is).
   // A light's colour as LuxRender takes it (a colour or a texture).
   Param lux_colour(Param p) {
@@ -739,6 +741,59 @@ void Converter::shape(Shape& sh) {
   report_unused(sh, d_, "shape");
 }
 
+// LuxRender gives a ray segment the medium of the surface it ends on, and a ray that leaves
+// the scene none: a camera in fog sees no fog where nothing is hit (its camera volume, the
+// Exterior at WorldEnd, changed nothing when rendered). pbrt's camera medium has no end.
+// A black sphere around the camera with the camera's medium inside, so far that the medium
+// hides everything beyond it (transmittance e^-40), gives those rays their medium
+// (rendered: lajolla's volpath_test4 from luminance 0.71 to 0.98). Nothing lit from outside
+// is lost: pbrt's infinite lights reach nothing through an unbounded medium either. Only
+// when the medium is the world's: no shape has another medium outside.
+void Converter::enclose_camera_medium() {
+  if (!s_.render.camera || s_.render.camera->medium.empty() || s_.render.camera->carried) return;
+  const std::string& name = s_.render.camera->medium;
+  const Medium* m = nullptr;
+  for (const Medium& md : s_.media)
+    if (md.name == name && !md.type.empty()) m = &md;
+  if (!m) return;
+  bool world_medium = true;
+  for_each_shape(s_, [&](const Shape& sh) {
+    if ((!sh.inside_medium.empty() || !sh.outside_medium.empty()) && sh.outside_medium != name) world_medium = false;
+  });
+  double sigma_t = std::numeric_limits<double>::infinity();
+  const Param* a = m->params.find("sigma_a");
+  const Param* sc = m->params.find("sigma_s");
+  for (size_t i = 0; i < 3; ++i)
+    sigma_t = std::min(sigma_t, double(a && a->floats.size() == 3 ? a->floats[i] : 0) + (sc && sc->floats.size() == 3 ? sc->floats[i] : 0));
+  if (!world_medium || !(sigma_t > 0)) {
+    d_.warning(Group::Approximated, s_.render.camera->loc, "medium",
+               "the camera's medium: LuxRender gives rays that leave the scene no medium, so where nothing is hit it renders no "
+               "fog (not bounded here: the medium is not the world's, or it does not absorb or scatter in every channel)");
+    return;
+  }
+  const double radius = 40 / sigma_t;
+  const Vec3 at = s_.render.camera->camera_to_world.start.block<3, 1>(0, 3);
+  Material black;
+  black.type = "matte";
+  black.params.add(ParamList::make_typed(ParamType::Rgb, "Kd", {0, 0, 0}));
+  s_.materials.push_back(std::move(black));
+  Shape sh;
+  sh.type = "sphere";
+  sh.loc = s_.render.camera->loc;
+  sh.params.add(ParamList::make_float("radius", {float(radius)}, sh.loc));
+  Mat4 t = Mat4::Identity();
+  t.block<3, 1>(0, 3) = at;
+  sh.object_to_world = AnimatedTransform(t, t);
+  sh.material = uint32_t(s_.materials.size() - 1);
+  sh.inside_medium = name;
+  s_.shapes.push_back(std::move(sh));
+  s_.order.push_back({EntityRef::Kind::Shape, uint32_t(s_.shapes.size() - 1)});
+  d_.note(Group::Approximated, s_.render.camera->loc, "medium",
+          fmt::format("the camera's medium \"{}\" bounded by a black sphere of radius {:.4g} around the camera (LuxRender's "
+                      "rays that hit nothing have no medium; the medium hides everything beyond it)",
+                      name, radius));
+}
+
 void Converter::run() {
   options();
   split_gray_spectrum_textures(s_, GrayAs::Mix);
@@ -766,6 +821,7 @@ void Converter::run() {
     sh.material = pbrt_default;
   };
   for_each_shape(s_, default_material);
+  enclose_camera_medium();
   s_.drop_untyped_shapes();
   for (Made& m : made_) {
     // Made for a definition carried from an earlier window (streaming): printed there.

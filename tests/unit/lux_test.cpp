@@ -609,3 +609,31 @@ Shape "sphere"
   CHECK(I->floats[1] * normalized_blackbody_luminance(6500) == doctest::Approx(lux_blackbody_luminance(6500)).epsilon(1e-4));
   CHECK(l->diags.render_text(l->sm).find("has no pbrt equivalent") == std::string::npos);  // the texture is not reported
 }
+
+TEST_CASE("pbrt -> LuxRender: a camera in the world's medium gets a black sphere of that medium around it") {
+  auto p = pbrt_as_lux(R"(MakeNamedMedium "fog" "string type" "homogeneous" "rgb sigma_a" [0.1 0.1 0.1] "rgb sigma_s" [0.4 0.3 0.4]
+MediumInterface "" "fog"
+Translate 0 0 -5
+Camera "perspective"
+WorldBegin
+MediumInterface "" "fog"
+Shape "sphere"
+)");
+  REQUIRE(p->scene.shapes.size() == 2);
+  const Shape& s = p->scene.shapes[1];
+  CHECK(s.type == "sphere");
+  CHECK(s.inside_medium == "fog");
+  CHECK(s.outside_medium.empty());
+  CHECK(s.params.float_or("radius", 0) == doctest::Approx(40 / 0.4));  // the least sigma_t, green's
+  CHECK(s.object_to_world.start(2, 3) == doctest::Approx(5));           // around the camera
+  // A fog inside a shape with vacuum outside is not the world's: no sphere, reported.
+  auto q = pbrt_as_lux(R"(MakeNamedMedium "fog" "string type" "homogeneous"
+MediumInterface "" "fog"
+Camera "perspective"
+WorldBegin
+MediumInterface "fog" ""
+Shape "sphere" "float radius" [10]
+)");
+  CHECK(q->scene.shapes.size() == 1);
+  CHECK(q->diags.render_text(q->sm).find("LuxRender gives rays that leave the scene no medium") != std::string::npos);
+}
