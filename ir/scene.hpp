@@ -152,6 +152,9 @@ struct Scene {
   // The dialect the input was written in; `dialect` follows the conversion's steps. For
   // the passes whose mapping depends on the source renderer's behaviour, not on the words.
   Dialect read_from = Dialect::PbrtV4;
+  // A streamed conversion's window number (0: the first window, or a whole scene). For a
+  // pass that adds one entity for the whole scene: it does so in window 0 only.
+  uint32_t window = 0;
   RenderOptions render;
   std::vector<Texture> textures;
   std::vector<Material> materials;

@@ -750,7 +750,7 @@ void Converter::shape(Shape& sh) {
 // is lost: pbrt's infinite lights reach nothing through an unbounded medium either. Only
 // when the medium is the world's: no shape has another medium outside.
 void Converter::enclose_camera_medium() {
-  if (!s_.render.camera || s_.render.camera->medium.empty() || s_.render.camera->carried) return;
+  if (!s_.render.camera || s_.render.camera->medium.empty() || s_.window != 0) return;  // once, streamed
   const std::string& name = s_.render.camera->medium;
   const Medium* m = nullptr;
   for (const Medium& md : s_.media)
@@ -787,7 +787,12 @@ void Converter::enclose_camera_medium() {
   sh.material = uint32_t(s_.materials.size() - 1);
   sh.inside_medium = name;
   s_.shapes.push_back(std::move(sh));
-  s_.order.push_back({EntityRef::Kind::Shape, uint32_t(s_.shapes.size() - 1)});
+  // Before the first shape after the medium's declaration: a streamed conversion adds it in
+  // its first window, which holds the same entities up to there as the whole scene.
+  const uint32_t mi = uint32_t(m - s_.media.data());
+  auto decl = std::find_if(s_.order.begin(), s_.order.end(), [&](const EntityRef& e) { return e.kind == EntityRef::Kind::Medium && e.index == mi; });
+  auto first = std::find_if(decl, s_.order.end(), [](const EntityRef& e) { return e.kind == EntityRef::Kind::Shape; });
+  s_.order.insert(first, {EntityRef::Kind::Shape, uint32_t(s_.shapes.size() - 1)});
   d_.note(Group::Approximated, s_.render.camera->loc, "medium",
           fmt::format("the camera's medium \"{}\" bounded by a black sphere of radius {:.4g} around the camera (LuxRender's "
                       "rays that hit nothing have no medium; the medium hides everything beyond it)",

@@ -48,6 +48,7 @@ void Parser::hand_over_window(Dialect d) {
   Scene next;
   next.dialect = d;
   next.world_seen = scene_.world_seen;
+  next.window = scene_.window + 1;
   if (!render_as_read_) render_as_read_ = scene_.render;
   next.render = *render_as_read_;
 
