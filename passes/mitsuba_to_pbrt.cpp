@@ -1135,9 +1135,21 @@ void Converter::run() {
       if (Param* ops = s_.materials[k].params.find("materials"))
         for (size_t j = 0; j < ops->strings.size(); ++j)
           if (uint32_t i = resolve(materials_.find(ops->strings[j])); i != kNone) mix_operands.push_back({k, j, i});
+  // A one-sided BSDF differs from pbrt's two-sided materials only where its back shows:
+  // never on a closed sphere or cube, and not for a black diffuse (black from both sides,
+  // as on most emitters).
+  auto back_shows = [&](const Shape& sh) {
+    if (sh.type == "sphere" || sh.type == "cube") return false;
+    const Material& m = s_.materials[sh.material];
+    if (m.type != "diffuse") return true;
+    const Param* r = m.params.find("reflectance");
+    const bool constant = r && (r->type == ParamType::Rgb || r->type == ParamType::Float ||
+                                (r->type == ParamType::Spectrum && r->floats.size() == 1 && r->strings.empty()));
+    return !constant || std::any_of(r->floats.begin(), r->floats.end(), [](float v) { return v != 0; });
+  };
   for (auto& sh : s_.shapes) {
     bool two = sh.material != kNone && s_.materials[sh.material].type == "twosided";
-    if (sh.material != kNone && !two && s_.materials[sh.material].type != "interface")
+    if (sh.material != kNone && !two && s_.materials[sh.material].type != "interface" && back_shows(sh))
       d_.warning(Group::Approximated, sh.loc, "one-sided",
                  "a Mitsuba BSDF not wrapped in twosided is black from behind; pbrt materials are two-sided");
     convert_shape(sh);

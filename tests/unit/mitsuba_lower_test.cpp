@@ -300,7 +300,19 @@ TEST_CASE("Mitsuba -> pbrt: fov axes, filters, conductors, checkerboard, and wha
   std::string t2 = l->diags.render_text(l->sm);
   CHECK(t2.find("\"bogus\" of shape \"sphere\" has no pbrt equivalent: dropped") != std::string::npos);
   CHECK(t2.find("beckmann alpha used as GGX alpha") != std::string::npos);
-  CHECK(t2.find("black from behind") != std::string::npos);
+  CHECK(t2.find("black from behind") == std::string::npos);  // a closed sphere shows no back
+  // A rectangle shows its back; a black diffuse (an emitter's) is black from both sides.
+  auto r = lower_text(R"(<scene version="3.0.0">
+  <bsdf type="diffuse" id="black"><rgb name="reflectance" value="0"/></bsdf>
+  <bsdf type="diffuse" id="grey"><rgb name="reflectance" value="0.5"/></bsdf>
+  <shape type="rectangle"><ref id="black"/></shape>
+  <shape type="rectangle"><ref id="grey"/></shape>
+</scene>)");
+  REQUIRE(r->ok);
+  PassContext rc{r->scene, r->diags};
+  mitsuba_to_pbrt(rc);
+  CHECK(r->diags.warning_count() == 1);
+  CHECK(r->diags.render_text(r->sm).find(":5:3: warning: a Mitsuba BSDF not wrapped in twosided") != std::string::npos);
 }
 
 TEST_CASE("Mitsuba -> pbrt-v4 BSDFs: specular reflectance as a mix, mixtures, coats, masks, principled") {
