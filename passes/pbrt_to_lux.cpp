@@ -645,7 +645,12 @@ void Converter::light(Light& l) {
     distant_gain = float(lux_distant_cone(0));
   } else if (t == "infinite") {
     colour("L", {1, 1, 1});
-    if (auto m = renamed(in.get({"mapname"}), "mapname")) out.add(*m);
+    if (auto m = renamed(in.get({"mapname"}), "mapname")) {
+      out.add(*m);
+      // The same light, sampled by the map's brightness as pbrt samples it (LuxRender's
+      // "infinite" samples directions uniformly: a sun in the map is mostly noise).
+      t = "infinitesample";
+    }
     in.consume({"samples"});
   } else if (t == "goniometric" || t == "projection") {
     colour("I", {1, 1, 1});
