@@ -1068,6 +1068,9 @@ void Converter::texture(Texture& t) {
     if (auto c1 = spectrum(in.get({"color1"}), "tex2")) out.add(*c1);
     else out.add(ParamList::make_typed(ParamType::Rgb, "tex2", {0.2f, 0.2f, 0.2f}, t.loc));
     uv(2);
+    // Mitsuba point-samples its checkerboard: pbrt-v3's aamode "none" (pbrt-v4 has no such
+    // choice and filters; legalize-pbrt reports it there).
+    out.add(ParamList::make_string("aamode", {"none"}, t.loc));
   } else {
     d_.warning(Group::Unsupported, t.loc, t.type, fmt::format("texture \"{}\" has no pbrt equivalent yet: constant 0.5", t.type));
     t.type = "constant";
