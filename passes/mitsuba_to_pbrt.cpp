@@ -118,6 +118,7 @@ class Converter {
   void filter();
   void sampler();
   void integrator();
+  float delta_light_factor_ = 1;  // Mitsuba 3's direct integrator: see integrator()
   void material(uint32_t index);
   // A new material printed just before `before` (a part of a mix or coat).
   uint32_t add_material(Material m, uint32_t before) {
@@ -390,6 +391,14 @@ void Converter::integrator() {
   } else if (t == "direct") {
     t = "path";
     out.set(ParamList::make_int("maxdepth", {1}));
+    // Mitsuba 3's direct integrator weighs each emitter sample of a delta light (point,
+    // spot, directional) by 1, not 1/emitter_samples (integrators/direct.cpp: mis is 1 when
+    // ds.delta): with n emitter samples such lights render n times as bright (rendered:
+    // 4.0x at 4). Mitsuba 0.6's averages them.
+    if (s_.dialect == Dialect::Mitsuba3) {
+      const double n = in.num({"emitter_samples"}).value_or(in.num({"shading_samples"}).value_or(1));
+      if (n > 1) delta_light_factor_ = float(n);
+    }
   } else {
     d_.warning(Group::Unsupported, it.loc, t, fmt::format("integrator \"{}\" has no pbrt equivalent: volpath is used", t));
     t = "volpath";
@@ -954,6 +963,14 @@ void Converter::light(Light& l) {
     d_.warning(Group::Unsupported, l.loc, t, fmt::format("emitter \"{}\" has no pbrt equivalent yet: dropped", t));
     l.type.clear();
     return;
+  }
+  if (delta_light_factor_ != 1 && (t == "point" || t == "spot" || t == "distant")) {
+    if (Param* sc = out.find("scale"); sc && sc->type == ParamType::Float && !sc->floats.empty()) sc->floats[0] *= delta_light_factor_;
+    else out.add(ParamList::make_float("scale", {delta_light_factor_}, l.loc));
+    d_.warning(Group::Approximated, l.loc, t,
+               fmt::format("Mitsuba 3's direct integrator counts a delta light once per emitter sample: this light is {:g} times "
+                           "as bright in the output, as Mitsuba 3 renders it",
+                           delta_light_factor_));
   }
   report_unused(l, d_, "emitter");
   l.type = t;

@@ -481,3 +481,21 @@ TEST_CASE("Mitsuba -> pbrt: a point or vector given as a <float> is a located er
   mitsuba_to_pbrt(ctx);
   CHECK(l->diags.error_count() == 0);
 }
+
+TEST_CASE("Mitsuba 3's direct integrator counts a delta light once per emitter sample; Mitsuba 0.6's averages") {
+  auto convert = [](const char* version, const char* samples) {
+    auto l = lower_text(fmt::format(R"(<scene version="{}">
+  <integrator type="direct"><integer name="{}" value="4"/></integrator>
+  <emitter type="point"><rgb name="intensity" value="10"/></emitter>
+  <shape type="sphere"/>
+</scene>)",
+                                    version, samples));
+    REQUIRE(l->ok);
+    PassContext ctx{l->scene, l->diags};
+    mitsuba_to_pbrt(ctx);
+    return l->scene.lights[0].params.float_or("scale", 1);
+  };
+  CHECK(convert("3.0.0", "emitter_samples") == 4);
+  CHECK(convert("3.0.0", "shading_samples") == 4);
+  CHECK(convert("0.6.0", "emitterSamples") == 1);
+}
