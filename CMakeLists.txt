@@ -129,6 +129,7 @@ add_library(scenec_passes STATIC
   passes/mark_environment_maps.cpp
   passes/inline_ply_meshes.cpp
   passes/inline_spectrum_files.cpp
+  passes/mesh_normals.cpp
   passes/v3_mix_amount.cpp
   passes/v3_spectra_as_rgb.cpp
   passes/gray_spectrum_textures.cpp

@@ -195,12 +195,17 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
                                                     std::string& err) {
           if (!reads.allows(path)) return (err = reads.refusal(path, path), false);
           PlyMesh mesh;
-          if (!(type == "obj" ? read_obj(path, mesh, err) : read_serialized(path, index, mesh, err))) return false;
+          if (!(type == "obj"   ? read_obj(path, mesh, err)
+                : type == "ply" ? read_ply(path, mesh, err)
+                                : read_serialized(path, index, mesh, err)))
+            return false;
           m.P = std::move(mesh.P);
           m.N = std::move(mesh.N);
           m.uv = std::move(mesh.uv);
           m.indices = std::move(mesh.indices);
           return true;
+        }, [reads](const std::string& path, bool& normals, std::string& err) {
+          return reads.allows(path) && ply_has_normals(path, normals, err);  // unknown: the file is kept
         });
       });
       if (target == Dialect::PbrtV3) pm.add("pbrt-downgrade", pbrt_downgrade);

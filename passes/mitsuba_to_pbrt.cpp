@@ -842,11 +842,13 @@ void Converter::shape(Shape& sh) {
     sh.reverse_orientation = flip;
   } else if (sh.type == "ply") {
     if (auto f = in.str({"filename"})) out.add(ParamList::make_string("filename", {*f}, sh.loc));
+    // Left for passes/plan_mitsuba_meshes too, which keeps the file or, where Mitsuba's
+    // normals differ from the file's (face_normals, or none in the file), writes it anew.
+    if (in.flag({"faceNormals", "face_normals"}).value_or(false)) out.add(ParamList::make_bool("face_normals", true, sh.loc));
     in.consume({"faceNormals", "face_normals"});
     // Mitsuba takes a mesh's face normal from its world-space winding; pbrt flips that when
     // the transform swaps handedness (reverseOrientation ^ transformSwapsHandedness).
     sh.reverse_orientation = flip != (sh.object_to_world.start.block<3, 3>(0, 0).determinant() < 0);
-    sh.type = "plymesh";
   } else if (sh.type == "obj" || sh.type == "serialized") {
     // Left for passes/plan_mitsuba_meshes, which reads the file and writes it as PLY.
     in.consume({"filename", "faceNormals", "face_normals", "flipTexCoords", "flip_tex_coords", "shapeIndex", "shape_index",

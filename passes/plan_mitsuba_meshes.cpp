@@ -4,14 +4,17 @@
 
 #include <fmt/format.h>
 
+#include "passes/mesh_normals.hpp"
+
 
 namespace scenec {
 
-void plan_mitsuba_meshes(PassContext& ctx, const SourceManager& sm, const std::string& folder, const MeshFileReader& read) {
+void plan_mitsuba_meshes(PassContext& ctx, const SourceManager& sm, const std::string& folder, const MeshFileReader& read,
+                         const PlyHasNormals& has_normals) {
   namespace fs = std::filesystem;
   Scene& s = ctx.scene;
   auto plan = [&](Shape& sh) {
-    if (sh.type != "obj" && sh.type != "serialized") return;
+    if (sh.type != "obj" && sh.type != "serialized" && sh.type != "ply") return;
     const std::string type = sh.type;
     auto file = sh.params.get_string("filename");
     const int shape_index = sh.params.get_int("shapeIndex").value_or(sh.params.get_int("shape_index").value_or(0));
@@ -25,6 +28,7 @@ void plan_mitsuba_meshes(PassContext& ctx, const SourceManager& sm, const std::s
       return;
     }
     fs::path p(*file);
+    const std::string as_written = *file;
     if (p.is_relative()) {
       // Mitsuba's resolver: the <path> folders (latest first), then the file's own folder.
       fs::path own = sh.loc.valid() ? reference_folder(sm.entry(sh.loc.file).path) / p : p;
@@ -37,6 +41,18 @@ void plan_mitsuba_meshes(PassContext& ctx, const SourceManager& sm, const std::s
         }
       p = found.empty() ? own : found;
     }
+    if (type == "ply") {
+      // pbrt reads the file itself: kept unless Mitsuba's normals differ from the file's.
+      bool normals = true;
+      std::string e;
+      const bool known = has_normals && has_normals(p.string(), normals, e);
+      if (!known || normals != face_normals) {
+        sh.type = "plymesh";
+        sh.params = ParamList();
+        sh.params.add(ParamList::make_string("filename", {as_written}, sh.loc));
+        return;
+      }
+    }
     MeshAsset m;
     std::string err;
     if (!read(type, p.string(), shape_index, m, err)) {
@@ -46,6 +62,7 @@ void plan_mitsuba_meshes(PassContext& ctx, const SourceManager& sm, const std::s
     if (flip_v)
       for (size_t i = 1; i < m.uv.size(); i += 2) m.uv[i] = 1 - m.uv[i];
     if (face_normals) m.N.clear();
+    else if (m.N.empty() && !m.indices.empty()) m.N = angle_weighted_vertex_normals(m.P, m.indices);
     // mitsuba_to_pbrt set ReverseOrientation to Mitsuba's flip_normals XOR the transform's
     // handedness swap. With normals, both renderers orient the surface by them (Mitsuba
     // flipping them under flip_normals) and pbrt ignores ReverseOrientation: flip them here.

@@ -1,6 +1,7 @@
 // Inline meshes to binary PLY (--mesh-format=ply) and back through our PLY reader.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +13,7 @@
 #include "frontend/mesh/serialized_reader.hpp"
 #include "tests/support/test_support.hpp"
 #include "frontend/mesh/ply_reader.hpp"
+#include "passes/mesh_normals.hpp"
 #include "passes/plan_ply_meshes.hpp"
 #include "tests/support/test_support.hpp"
 
@@ -182,4 +184,22 @@ TEST_CASE("ply_has_polygons: a binary file of triangles is told by its size, a q
   CHECK(polygons);
   CHECK_FALSE(ply_has_polygons((dir / "none.ply").string(), polygons, err));
   fs::remove_all(dir);
+}
+
+TEST_CASE("Mitsuba's vertex normals for a mesh without any: angle-weighted face normals") {
+  // A regular tetrahedron about the origin, faces wound outwards: every vertex normal points
+  // along its vertex, by symmetry.
+  const std::vector<float> P = {1, 1, 1, 1, -1, -1, -1, 1, -1, -1, -1, 1};
+  const std::vector<int32_t> I = {0, 1, 2, 0, 3, 1, 0, 2, 3, 1, 3, 2};
+  const auto N = angle_weighted_vertex_normals(P, I);
+  REQUIRE(N.size() == 12);
+  for (int v = 0; v < 4; ++v)
+    for (int k = 0; k < 3; ++k) CHECK(N[3 * v + k] == doctest::Approx(P[3 * v + k] / std::sqrt(3.0f)).epsilon(1e-5));
+  // A right-angled corner of two faces: the 90-degree face counts more than the 45-degree one.
+  const std::vector<float> Q = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1};
+  const auto M = angle_weighted_vertex_normals(Q, {0, 1, 2, 1, 2, 3});
+  CHECK(M[2] == doctest::Approx(1));  // vertex 0 only in the xy face: +z
+  CHECK(M[3 * 1 + 0] > 0);            // vertex 1 in both: between +z and (1, 1, 1)
+  const auto lonely = angle_weighted_vertex_normals(Q, {});
+  CHECK(lonely[2] == 1);  // no face: (0, 0, 1), as Mitsuba
 }
