@@ -153,6 +153,7 @@ class Converter {
                "checkerboard: pbrt filters it over each pixel (aamode closedform), LuxRender point-samples it (the edges alias)");
   }
   float illuminant_gain_ = 1;  // what the last spectra_to_textures asks of its light's gain
+  bool integrator_sees_media_ = true;  // pbrt's integrator renders participating media
   // The texture of type `type` that parameter `q` of `p` becomes. Named after the entity, or
   // its place in the file: streamed, an entity has another index in each window. An entity
   // carried into a later window was written, with its texture, in an earlier one: the same
@@ -299,6 +300,9 @@ void Converter::options() {
     In in{p.params};
     ParamList out;
     std::string t = p.type;
+    // pbrt renders media with volpath, bdpt and mlt only; its path integrator (pbrt-v4 warns
+    // "doesn't support volume scattering") and the others go through them.
+    integrator_sees_media_ = t == "volpath" || t == "bdpt" || t == "mlt";
     const int depth = int(in.num({"maxdepth"}).value_or(5));
     in.consume({"lightsamplestrategy", "rrthreshold", "pixelbounds"});
     if (t == "path" || t == "volpath") {
@@ -335,8 +339,9 @@ void Converter::options() {
     p.type = t;
     p.params = std::move(out);
   }
-  // Media need LuxRender's volume integrator (pbrt-v3's volpath, or path in pbrt-v4, sees them).
-  if (!s_.media.empty()) r.volume_integrator = Plugin{"multi", {}, {}};
+  // Media need LuxRender's volume integrator (where pbrt's integrator sees them; run() drops
+  // them otherwise).
+  if (!s_.media.empty() && integrator_sees_media_) r.volume_integrator = Plugin{"multi", {}, {}};
   if (r.accelerator) {
     const std::string a = r.accelerator->type;
     r.accelerator = Plugin{a == "kdtree" ? "kdtree" : "qbvh", {}, r.accelerator->loc};
@@ -810,6 +815,13 @@ void Converter::run() {
   for (current_ = 0; current_ < s_.textures.size(); ++current_) texture(s_.textures[current_]);
   for (current_ = 0; current_ < s_.materials.size(); ++current_) material(s_.materials[current_]);
   for (Medium& m : s_.media) medium(m);
+  if (!integrator_sees_media_ && std::any_of(s_.media.begin(), s_.media.end(), [](const Medium& m) { return !m.type.empty(); })) {
+    // The source renders as if there were none; LuxRender's volume integrator would not.
+    const std::string integ = s_.render.integrator ? s_.render.integrator->type : "path";
+    d_.note(Group::Approximated, s_.render.integrator ? s_.render.integrator->loc : SourceLoc{}, "media",
+            fmt::format("pbrt's \"{}\" integrator renders no media: the scene's media are left out, as it renders them", integ));
+    for (Medium& m : s_.media) m.type.clear();
+  }
   forget_dropped_media(s_);
   for (Light& l : s_.lights) light(l);
   for (AreaLight& a : s_.area_lights) area_light(a);

@@ -615,6 +615,7 @@ TEST_CASE("pbrt -> LuxRender: a camera in the world's medium gets a black sphere
 MediumInterface "" "fog"
 Translate 0 0 -5
 Camera "perspective"
+Integrator "volpath"
 WorldBegin
 MediumInterface "" "fog"
 Shape "sphere"
@@ -630,10 +631,23 @@ Shape "sphere"
   auto q = pbrt_as_lux(R"(MakeNamedMedium "fog" "string type" "homogeneous"
 MediumInterface "" "fog"
 Camera "perspective"
+Integrator "volpath"
 WorldBegin
 MediumInterface "fog" ""
 Shape "sphere" "float radius" [10]
 )");
   CHECK(q->scene.shapes.size() == 1);
   CHECK(q->diags.render_text(q->sm).find("LuxRender gives rays that leave the scene no medium") != std::string::npos);
+  // pbrt's path integrator renders no media: LuxRender gets none either.
+  auto r = pbrt_as_lux(R"(MakeNamedMedium "fog" "string type" "homogeneous"
+MediumInterface "" "fog"
+Camera "perspective"
+Integrator "path"
+WorldBegin
+MediumInterface "fog" ""
+Shape "sphere" "float radius" [10]
+)");
+  CHECK(r->scene.shapes.size() == 1);
+  CHECK(r->scene.shapes[0].inside_medium.empty());
+  CHECK(!r->scene.render.volume_integrator);
 }
