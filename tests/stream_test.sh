@@ -195,7 +195,9 @@ grep -q '"plymesh"' "$tmp/S/out.pbrt" && ! grep -q '"mesh"' "$tmp/S/out.pbrt" &&
 # To LuxRender the world is printed window by window and the header at the end: a medium
 # first met in a late window still gives the header its volume integrator, and the
 # temporary copy of the world is gone. The windows are not merged (memory stays a window's).
+# (volpath: pbrt's path integrator renders no media, and LuxRender then gets none.)
 {
+  echo 'Integrator "volpath"'
   echo 'WorldBegin'
   for i in 1 2 3 4; do echo "Shape \"sphere\" \"float radius\" $i"; done
   echo 'MakeNamedMedium "late" "string type" "homogeneous" "rgb sigma_a" [0.1 0.1 0.1]'
