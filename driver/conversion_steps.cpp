@@ -38,16 +38,21 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// A mesh as read, moved into a mesh asset.
+void move_into(PlyMesh& mesh, MeshAsset& m) {
+  m.P = std::move(mesh.P);
+  m.N = std::move(mesh.N);
+  m.uv = std::move(mesh.uv);
+  m.indices = std::move(mesh.indices);
+}
+
 // A PLY file read into a mesh asset, under the read policy.
 ReadMesh ply_reader(const ReadPolicy& reads) {
   return [reads](const std::string& path, MeshAsset& m, std::string& err) {
     if (!reads.allows(path)) return (err = reads.refusal(path, path), false);
     PlyMesh mesh;
     if (!read_ply(path, mesh, err)) return false;
-    m.P = std::move(mesh.P);
-    m.N = std::move(mesh.N);
-    m.uv = std::move(mesh.uv);
-    m.indices = std::move(mesh.indices);
+    move_into(mesh, m);
     return true;
   };
 }
@@ -199,10 +204,7 @@ void add_conversion_passes(PassManager& pm, const Options& o, bool mitsuba_in, D
                 : type == "ply" ? read_ply(path, mesh, err)
                                 : read_serialized(path, index, mesh, err)))
             return false;
-          m.P = std::move(mesh.P);
-          m.N = std::move(mesh.N);
-          m.uv = std::move(mesh.uv);
-          m.indices = std::move(mesh.indices);
+          move_into(mesh, m);
           return true;
         }, [reads](const std::string& path, bool& normals, std::string& err) {
           return reads.allows(path) && ply_has_normals(path, normals, err);  // unknown: the file is kept

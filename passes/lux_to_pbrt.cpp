@@ -120,25 +120,22 @@ class Converter {
   }
   uint32_t current_ = 0;  // the material being converted
   std::vector<uint32_t> mix_amounts_;  // mix materials, whose float amount pbrt-v3 reads as a spectrum
-  // A parameter that is 0, or names a constant float texture of 0.
-  bool is_zero_constant(const Param& p) const {
-    if (p.type == ParamType::Float) return !p.floats.empty() && p.floats[0] == 0;
-    if (p.type != ParamType::Texture || p.strings.empty()) return false;
-    const uint32_t t = s_.find_texture(p.strings[0]);
-    if (t == kNone || s_.textures[t].type != "constant" || s_.textures[t].cls != Texture::Class::Float) return false;
-    const Param* v = s_.textures[t].params.find("value");
-    return v && v->type == ParamType::Float && !v->floats.empty() && v->floats[0] == 0;
-  }
   // A float parameter's value, given as a number or as a constant float texture.
   std::optional<double> constant_number(const Param* p) const {
     if (!p) return std::nullopt;
     if (p->type != ParamType::Texture) return p->floats.empty() ? std::nullopt : std::optional<double>(p->floats[0]);
     if (p->strings.empty()) return std::nullopt;
     const uint32_t t = s_.find_texture(p->strings[0]);
-    if (t == kNone || s_.textures[t].type != "constant") return std::nullopt;
+    if (t == kNone || s_.textures[t].type != "constant" || s_.textures[t].cls != Texture::Class::Float) return std::nullopt;
     const Param* v = s_.textures[t].params.find("value");
-    return v && !v->floats.empty() ? std::optional<double>(v->floats[0]) : std::nullopt;
+    return v && v->type == ParamType::Float && !v->floats.empty() ? std::optional<double>(v->floats[0]) : std::nullopt;
   }
+  // A parameter that is 0, or names a constant float texture of 0.
+  bool is_zero_constant(const Param& p) const {
+    return (p.type == ParamType::Float || p.type == ParamType::Texture) && constant_number(&p) == 0.0;
+  }
+  // A parameter given and not known to be 0 (a texture that is not constant may be anything).
+  bool maybe_nonzero(const Param* p) const { return p && constant_number(p).value_or(1) != 0; }
   int halt_spp_ = 0;      // the film's haltspp: LuxRender's sample count (0: none given)
   void report_glass2_conflicts();
   void camera();
@@ -616,12 +613,12 @@ void Converter::material(Material& m) {
     }
     out.add(ParamList::make_float("index", {float(index)}, m.loc));
     if (t == "roughglass") roughness(0.001);
-    if (const Param* cb = in.get({"cauchyb"}); (cb && constant_number(cb).value_or(1) != 0) || in.flag({"dispersion"}).value_or(false))
+    if (maybe_nonzero(in.get({"cauchyb"})) || in.flag({"dispersion"}).value_or(false))
       d_.warning(Group::Approximated, m.loc, "cauchyb", "dispersion (cauchyb) -> a constant index (pbrt-v3's glass has none)");
     if (in.flag({"architectural"}).value_or(false))
       d_.warning(Group::Approximated, m.loc, "architectural",
                  "architectural (thin) glass -> refracting glass (pbrt-v3 has no thin dielectric; pbrt-v4's thindielectric is one)");
-    if (constant_number(in.get({"film"})).value_or(in.get({"film"}) ? 1 : 0) > 0) d_.warning(Group::Unsupported, m.loc, "film", "thin-film interference: dropped");
+    if (maybe_nonzero(in.get({"film"}))) d_.warning(Group::Unsupported, m.loc, "film", "thin-film interference: dropped");
     in.consume({"cauchyb", "dispersion", "architectural", "film", "filmindex", "index"});
     t = "glass";
   } else if (t == "metal") {
@@ -643,7 +640,7 @@ void Converter::material(Material& m) {
     in.consume({"name", "filename", "filename_data"});
   } else if (t == "mirror") {
     keep("Kr", "Kr", {1, 1, 1});
-    if (constant_number(in.get({"film"})).value_or(in.get({"film"}) ? 1 : 0) > 0) d_.warning(Group::Unsupported, m.loc, "film", "thin-film interference: dropped");
+    if (maybe_nonzero(in.get({"film"}))) d_.warning(Group::Unsupported, m.loc, "film", "thin-film interference: dropped");
     in.consume({"film", "filmindex"});
   } else if (t == "mix") {
     // LuxRender weighs namedmaterial2 by amount, pbrt-v3 namedmaterial1: swap them.

@@ -88,18 +88,18 @@ class Converter {
   // illuminant's (and pbrt's) is that integral over y-bar's own (106.856895). Rendered here,
   // an irregulardata light of constant 1 came out 72,918 times as bright as colour (1, 1, 1)
   // (683 x 106.856895 = 72,983): the values are divided by that. Reflectances are ratios and
-  // render alike either way.
-  void spectra_to_textures(Plugin& p, EntityRef before, bool colour_only = false, bool illuminant = false) {
+  // render alike either way. Returns the factor the light's gain needs (a blackbody's).
+  float spectra_to_textures(Plugin& p, EntityRef before, bool colour_only = false, bool illuminant = false) {
     std::vector<std::string> dropped;
-    illuminant_gain_ = 1;
+    float gain = 1;
     for (Param& q : p.params.items()) {
       if (q.type == ParamType::Blackbody && illuminant && !colour_only && !q.floats.empty() && q.floats[0] > 0) {
         // LuxRender's blackbody texture, whose luminance as a light differs from pbrt-v3's
         // normalized blackbody (photometry.hpp): the light's gain makes up the difference.
         const double T = q.floats[0], s = q.floats.size() > 1 ? q.floats[1] : 1;
-        Texture t = texture_for(p, q, before, "blackbody");
+        Texture t = texture_for(p, q, before, "blackbody", "blackbody");
         t.params.add(ParamList::make_float("temperature", {float(T)}, q.loc));
-        illuminant_gain_ *= float(s * normalized_blackbody_luminance(T) / lux_blackbody_luminance(T));
+        gain *= float(s * normalized_blackbody_luminance(T) / lux_blackbody_luminance(T));
         q = ParamList::make_texture(q.name, t.name, q.loc);
         if (!p.carried) made_.push_back({std::move(t), before});
         continue;
@@ -122,7 +122,7 @@ class Converter {
         q = ParamList::make_typed(ParamType::Rgb, q.name, {float(c[0]), float(c[1]), float(c[2])}, q.loc);
         continue;
       }
-      Texture t = texture_for(p, q, before, "irregulardata");
+      Texture t = texture_for(p, q, before, "irregulardata", "spectrum");
       std::vector<float> wl, v;
       for (size_t i = 0; i + 1 < q.floats.size(); i += 2) {
         wl.push_back(q.floats[i]);
@@ -134,14 +134,7 @@ class Converter {
       if (!p.carried) made_.push_back({std::move(t), before});
     }
     for (const std::string& n : dropped) p.params.erase(n);
-  }
-  // The name of a named material or texture (lights and area lights have none).
-  std::string p_name(const Plugin& p) const {
-    for (const Material& m : s_.materials)
-      if (&m == &p) return m.name;
-    for (const Texture& t : s_.textures)
-      if (&t == &p) return t.name;
-    return {};
+    return gain;
   }
   // pbrt's 2D checkerboard is box-filtered over the pixel's footprint (pbrt-v3's aamode
   // "closedform", the default; pbrt-v4 always); LuxRender's is point-sampled (its code
@@ -152,21 +145,25 @@ class Converter {
     d_.warning(Group::Approximated, t.loc, "aamode",
                "checkerboard: pbrt filters it over each pixel (aamode closedform), LuxRender point-samples it (the edges alias)");
   }
-  float illuminant_gain_ = 1;  // what the last spectra_to_textures asks of its light's gain
-  bool integrator_sees_media_ = true;  // pbrt's integrator renders participating media
-  // The texture of type `type` that parameter `q` of `p` becomes. Named after the entity, or
-  // its place in the file: streamed, an entity has another index in each window. An entity
-  // carried into a later window was written, with its texture, in an earlier one: the same
-  // name (the caller makes no second texture).
-  Texture texture_for(const Plugin& p, const Param& q, EntityRef before, const char* type) {
+  std::string integrator_read_ = "path";  // pbrt's integrator, as the scene names it
+  bool integrator_sees_media_ = true;     // it renders participating media
+  // The texture of type `type` that parameter `q` of `p` (the entity `owner` names) becomes.
+  // Named after a named owner (a material or texture), or the parameter's place in the file:
+  // streamed, an entity has another index in each window. An entity carried into a later
+  // window was written, with its texture, in an earlier one: the same name (the caller makes
+  // no second texture).
+  Texture texture_for(const Plugin& p, const Param& q, EntityRef owner, const char* type, const char* suffix) {
     Texture t;
     t.type = type;
     t.cls = Texture::Class::Spectrum;
     t.loc = q.loc;
-    const std::string owner = !p_name(p).empty() ? p_name(p)
-                              : q.loc.valid()    ? fmt::format("{}_{}", q.loc.file, q.loc.offset)
-                                                 : fmt::format("{}", before.index);
-    const std::string base = fmt::format("{}-{}-{}", owner, q.name, std::string_view(type) == "blackbody" ? "blackbody" : "spectrum");
+    const std::string named = owner.kind == EntityRef::Kind::Material  ? s_.materials[owner.index].name
+                              : owner.kind == EntityRef::Kind::Texture ? s_.textures[owner.index].name
+                                                                       : std::string();
+    const std::string who = !named.empty()   ? named
+                            : q.loc.valid()  ? fmt::format("{}_{}", q.loc.file, q.loc.offset)
+                                             : fmt::format("{}", owner.index);
+    const std::string base = fmt::format("{}-{}-{}", who, q.name, suffix);
     t.name = p.carried ? base : unique_texture_name(base);
     return t;
   }
@@ -302,6 +299,7 @@ void Converter::options() {
     std::string t = p.type;
     // pbrt renders media with volpath, bdpt and mlt only; its path integrator (pbrt-v4 warns
     // "doesn't support volume scattering") and the others go through them.
+    integrator_read_ = t;
     integrator_sees_media_ = t == "volpath" || t == "bdpt" || t == "mlt";
     const int depth = int(in.num({"maxdepth"}).value_or(5));
     in.consume({"lightsamplestrategy", "rrthreshold", "pixelbounds"});
@@ -623,7 +621,7 @@ void Converter::medium(Medium& m) {
 }
 
 void Converter::light(Light& l) {
-  spectra_to_textures(l, {EntityRef::Kind::Light, uint32_t(&l - s_.lights.data())}, l.type == "infinite", true);
+  const float spectrum_gain = spectra_to_textures(l, {EntityRef::Kind::Light, uint32_t(&l - s_.lights.data())}, l.type == "infinite", true);
   In in{l.params};
   ParamList out;
   std::string t = l.type;
@@ -667,7 +665,7 @@ void Converter::light(Light& l) {
     return;
   }
   in.consume({"scale"});
-  const float gain = sc.gain * distant_gain * film_gain_ * illuminant_gain_;
+  const float gain = sc.gain * distant_gain * film_gain_ * spectrum_gain;
   if (gain != 1) out.add(ParamList::make_float("gain", {gain}, l.loc));
   report_unused(l, d_, "light");
   l.type = t;
@@ -675,18 +673,16 @@ void Converter::light(Light& l) {
 }
 
 void Converter::area_light(AreaLight& a) {
-  {
-    // Its textures go before the first shape that emits with it.
-    const uint32_t ai = uint32_t(&a - s_.area_lights.data());
-    uint32_t first = 0;
-    while (first < s_.shapes.size() && s_.shapes[first].area_light != ai) ++first;
-    spectra_to_textures(a, {EntityRef::Kind::Shape, first}, false, true);
-  }
+  // Its textures go before the first shape that emits with it.
+  const uint32_t ai = uint32_t(&a - s_.area_lights.data());
+  uint32_t first = 0;
+  while (first < s_.shapes.size() && s_.shapes[first].area_light != ai) ++first;
+  const float spectrum_gain = spectra_to_textures(a, {EntityRef::Kind::Shape, first}, false, true);
   In in{a.params};
   ParamList out;
   const Scale sc = scale_of(in.get({"scale"}));
   out.add(tinted(renamed(in.get({"L"}), "L").value_or(ParamList::make_typed(ParamType::Rgb, "L", {1, 1, 1}, a.loc)), sc));
-  if (sc.gain * film_gain_ * illuminant_gain_ != 1) out.add(ParamList::make_float("gain", {sc.gain * film_gain_ * illuminant_gain_}, a.loc));
+  if (const float gain = sc.gain * film_gain_ * spectrum_gain; gain != 1) out.add(ParamList::make_float("gain", {gain}, a.loc));
   // Without it LuxRender renormalizes every area light to 100 W x 17 lm/W (DESIGN.md §3).
   out.add(ParamList::make_float("power", {0}, a.loc));
   if (in.flag({"twosided"}).value_or(false))
@@ -817,9 +813,9 @@ void Converter::run() {
   for (Medium& m : s_.media) medium(m);
   if (!integrator_sees_media_ && std::any_of(s_.media.begin(), s_.media.end(), [](const Medium& m) { return !m.type.empty(); })) {
     // The source renders as if there were none; LuxRender's volume integrator would not.
-    const std::string integ = s_.render.integrator ? s_.render.integrator->type : "path";
-    d_.note(Group::Approximated, s_.render.integrator ? s_.render.integrator->loc : SourceLoc{}, "media",
-            fmt::format("pbrt's \"{}\" integrator renders no media: the scene's media are left out, as it renders them", integ));
+    d_.note(Group::Approximated, s_.render.integrator->loc, "media",
+            fmt::format("pbrt's \"{}\" integrator renders no media: the scene's media are left out, as it renders them",
+                        integrator_read_));
     for (Medium& m : s_.media) m.type.clear();
   }
   forget_dropped_media(s_);

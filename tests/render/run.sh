@@ -76,13 +76,15 @@ render() {
   rm -f "$image"
   case "$f" in
     pbrt-v4)
-      (cd "$dir" && timeout -k 10 "$limit" "$refs/bin/pbrt" --quiet --nthreads 2 --seed "$seed" --outfile "$image" "$scene") >"$log" 2>&1; rc=$?
       # pbrt-v4 crashes now and then with a camera medium on 2 threads (a segmentation
       # fault at some seeds, never on 1 thread): a crash is rendered again on 1 thread.
-      if [ "$rc" -eq 139 ]; then
-        { (cd "$dir" && timeout -k 10 "$limit" "$refs/bin/pbrt" --quiet --nthreads 1 --seed "$seed" --outfile "$image" "$scene") >"$log" 2>&1; } 2>/dev/null; rc=$?
-        echo "render: pbrt-v4 crashed on 2 threads; rendered again on 1" >>"$log"
-      fi ;;
+      local threads
+      for threads in 2 1; do
+        { (cd "$dir" && timeout -k 10 "$limit" "$refs/bin/pbrt" --quiet --nthreads "$threads" --seed "$seed" --outfile "$image" "$scene") >"$log" 2>&1; } 2>/dev/null
+        rc=$?
+        [ "$rc" -ne 139 ] && break
+      done
+      [ "$threads" = 1 ] && echo "render: pbrt-v4 crashed on 2 threads; rendered again on 1" >>"$log" ;;
     pbrt-v3)
       # pbrt-v3 renders on after an error (a mesh or image it cannot read): not the scene.
       (cd "$dir" && timeout -k 10 "$limit" "$refs/bin/pbrt-v3" --quiet --nthreads 2 --outfile "$image" "$scene") >"$log" 2>&1; rc=$?

@@ -39,6 +39,14 @@ std::unique_ptr<Lowered> lower_text(std::string xml) {
   l->ok = x && lower_scene(*x, l->scene, l->diags);
   return l;
 }
+// Lowered and converted by mitsuba_to_pbrt (it must lower).
+std::unique_ptr<Lowered> lower_as_pbrt(std::string xml) {
+  auto l = lower_text(std::move(xml));
+  REQUIRE_MESSAGE(l->ok, l->diags.render_text(l->sm));
+  PassContext ctx{l->scene, l->diags};
+  mitsuba_to_pbrt(ctx);
+  return l;
+}
 std::string write_mitsuba_string(const Scene& s, Dialect d) {
   OutputSink out;
   MitsubaWriteOptions o;
@@ -275,7 +283,7 @@ TEST_CASE("Mitsuba -> pbrt: fov axes, filters, conductors, checkerboard, and wha
   CHECK(fov("larger") == doctest::Approx(2 * std::atan(t / 2) * deg));
   CHECK(fov("diagonal") == doctest::Approx(2 * std::atan(t / std::sqrt(5.0)) * deg));
 
-  auto l = lower_text(R"(<scene version="3.0.0">
+  auto l = lower_as_pbrt(R"(<scene version="3.0.0">
   <bsdf type="conductor" id="mirror"><string name="material" value="none"/></bsdf>
   <bsdf type="roughconductor" id="gold"><string name="material" value="Au"/><float name="alpha" value="0.2"/></bsdf>
   <bsdf type="diffuse" id="checks">
@@ -285,9 +293,6 @@ TEST_CASE("Mitsuba -> pbrt: fov axes, filters, conductors, checkerboard, and wha
   <shape type="obj"><string name="filename" value="x.obj"/></shape>
   <shape type="sphere"><float name="radius" value="2"/><ref id="gold"/><float name="bogus" value="1"/></shape>
 </scene>)");
-  REQUIRE(l->ok);
-  PassContext ctx{l->scene, l->diags};
-  mitsuba_to_pbrt(ctx);
   auto& s = l->scene;
   CHECK(s.materials[0].type == "conductor");
   CHECK(s.materials[0].params.find("reflectance")->floats == std::vector<float>{1, 1, 1});
@@ -302,21 +307,18 @@ TEST_CASE("Mitsuba -> pbrt: fov axes, filters, conductors, checkerboard, and wha
   CHECK(t2.find("beckmann alpha used as GGX alpha") != std::string::npos);
   CHECK(t2.find("black from behind") == std::string::npos);  // a closed sphere shows no back
   // A rectangle shows its back; a black diffuse (an emitter's) is black from both sides.
-  auto r = lower_text(R"(<scene version="3.0.0">
+  auto r = lower_as_pbrt(R"(<scene version="3.0.0">
   <bsdf type="diffuse" id="black"><rgb name="reflectance" value="0"/></bsdf>
   <bsdf type="diffuse" id="grey"><rgb name="reflectance" value="0.5"/></bsdf>
   <shape type="rectangle"><ref id="black"/></shape>
   <shape type="rectangle"><ref id="grey"/></shape>
 </scene>)");
-  REQUIRE(r->ok);
-  PassContext rc{r->scene, r->diags};
-  mitsuba_to_pbrt(rc);
   CHECK(r->diags.warning_count() == 1);
   CHECK(r->diags.render_text(r->sm).find(":5:3: warning: a Mitsuba BSDF not wrapped in twosided") != std::string::npos);
 }
 
 TEST_CASE("Mitsuba -> pbrt-v4 BSDFs: specular reflectance as a mix, mixtures, coats, masks, principled") {
-  auto l = lower_text(R"(<scene version="0.6.0">
+  auto l = lower_as_pbrt(R"(<scene version="0.6.0">
     <bsdf type="conductor" id="dim"><string name="material" value="Au"/><float name="specularReflectance" value="0.4"/></bsdf>
     <bsdf type="mixturebsdf" id="mx"><string name="weights" value="0.3, 0.7"/>
       <bsdf type="diffuse" id="a"/><bsdf type="plastic" id="b"/></bsdf>
@@ -326,9 +328,6 @@ TEST_CASE("Mitsuba -> pbrt-v4 BSDFs: specular reflectance as a mix, mixtures, co
     <shape type="sphere"><ref id="dim"/></shape>
     <shape type="sphere"><ref id="leaf"/></shape>
   </scene>)");
-  REQUIRE(l->ok);
-  PassContext ctx{l->scene, l->diags};
-  mitsuba_to_pbrt(ctx);
   const Scene& s = l->scene;
   auto mat = [&](std::string_view name) -> const Material& {
     uint32_t i = s.find_material(name);
@@ -407,13 +406,10 @@ TEST_CASE("a #rrggbb colour takes six hexadecimal digits and nothing else") {
 }
 
 TEST_CASE("Mitsuba 0.6 <srgb> is gamma-encoded: to pbrt it is decoded, as to Mitsuba 3") {
-  auto l = lower_text(R"(<scene version="0.6.0">
+  auto l = lower_as_pbrt(R"(<scene version="0.6.0">
   <bsdf type="diffuse" id="d"><srgb name="reflectance" value="#18455c"/></bsdf>
   <bsdf type="diffuse" id="e"><srgb name="reflectance" value="0.5, 0.5, 0.5"/></bsdf>
 </scene>)");
-  REQUIRE(l->ok);
-  PassContext ctx{l->scene, l->diags};
-  mitsuba_to_pbrt(ctx);
   const auto& d = l->scene.materials[l->scene.find_material("d")].params.find("reflectance")->floats;
   REQUIRE(d.size() == 3);
   CHECK(d[0] == doctest::Approx(srgb_to_linear(0x18 / 255.f)));  // 0.0091, not 0.094
@@ -441,11 +437,8 @@ TEST_CASE("Mitsuba conductors: 0.6 defaults to copper, Mitsuba 3 to a perfect mi
 }
 
 TEST_CASE("Mitsuba sun: the default place and time give the sun's direction, through toWorld, as a pbrt distant light") {
-  auto l = lower_text(R"(<scene version="0.6.0"><emitter type="sun">
+  auto l = lower_as_pbrt(R"(<scene version="0.6.0"><emitter type="sun">
     <transform name="toWorld"><rotate x="1" angle="-90"/></transform></emitter></scene>)");
-  REQUIRE(l->ok);
-  PassContext ctx{l->scene, l->diags};
-  mitsuba_to_pbrt(ctx);
   const Light& sun = l->scene.lights[0];
   CHECK(sun.type == "distant");
   CHECK(sun.light_to_world.is_identity());
@@ -484,15 +477,12 @@ TEST_CASE("Mitsuba -> pbrt: a point or vector given as a <float> is a located er
 
 TEST_CASE("Mitsuba 3's direct integrator counts a delta light once per emitter sample; Mitsuba 0.6's averages") {
   auto convert = [](const char* version, const char* samples) {
-    auto l = lower_text(fmt::format(R"(<scene version="{}">
+    auto l = lower_as_pbrt(fmt::format(R"(<scene version="{}">
   <integrator type="direct"><integer name="{}" value="4"/></integrator>
   <emitter type="point"><rgb name="intensity" value="10"/></emitter>
   <shape type="sphere"/>
 </scene>)",
-                                    version, samples));
-    REQUIRE(l->ok);
-    PassContext ctx{l->scene, l->diags};
-    mitsuba_to_pbrt(ctx);
+                                       version, samples));
     return l->scene.lights[0].params.float_or("scale", 1);
   };
   CHECK(convert("3.0.0", "emitter_samples") == 4);
